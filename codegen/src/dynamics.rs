@@ -1,0 +1,440 @@
+//! The Lagrangian of the chain (MODEL.md §1–2) as symbolic matrices.
+//!
+//! Every body's position is a sum of terms `R(α_f)·v·b(x)`: a frame angle `α_f`, a local
+//! vector `v` of expressions and a shape function `b ∈ {1, x, φⱼ}`. Jacobian columns keep
+//! that form, so `Mᵢⱼ = Σ ∫ρ ∂r/∂ζᵢ·∂r/∂ζⱼ` reduces to mass-weighted integrals of shape
+//! products times `R(α_a)u·R(α_b)v = cos(α_b−α_a) u·v − sin(α_b−α_a) u×v`, which keeps
+//! relative angles symbolic instead of leaving trigonometric identities to a simplifier.
+
+use crate::expr::{ExprId, ExprStore, SymId};
+use crate::model::{BaseKind, Boundary, Model};
+use crate::modes::LinkModes;
+
+/// Shape function of a material point's position along a link.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+enum Shape {
+    One,
+    X,
+    Phi(usize),
+}
+
+/// One term `R(α_frame)·v·shape(x)` of a position or a Jacobian column.
+#[derive(Clone, Debug)]
+struct Term {
+    frame: usize,
+    shape: Shape,
+    v: [ExprId; 2],
+}
+
+/// A body: a point mass or a beam, with the Gram matrix of its shape functions.
+struct Body {
+    terms: Vec<Term>,
+    /// `∫ρ b_a b_b dx` (or the point mass for `One·One`).
+    gram: Box<dyn Fn(Shape, Shape) -> f64>,
+    /// True for the payload, whose mass is the symbol m.
+    payload: bool,
+}
+
+/// The matrices of the dynamics, in one form.
+pub struct Matrices {
+    /// Mass matrix without the payload.
+    pub m0: Vec<Vec<ExprId>>,
+    /// Payload regressor of the mass matrix.
+    pub cm: Vec<Vec<ExprId>>,
+    /// ∂M0/∂ζk, [k][i][j].
+    pub dm0: Vec<Vec<Vec<ExprId>>>,
+    /// ∂Cm/∂ζk, [k][i][j].
+    pub dcm: Vec<Vec<Vec<ExprId>>>,
+    /// Coriolis matrix without the payload.
+    pub h0: Vec<Vec<ExprId>>,
+    /// Payload regressor of the Coriolis matrix.
+    pub ch: Vec<Vec<ExprId>>,
+}
+
+/// Symbolic dynamics of one model.
+pub struct Dynamics {
+    /// The expression store holding everything below.
+    pub store: ExprStore,
+    /// Coordinate names, in order.
+    pub names: Vec<String>,
+    /// Symbols ζ.
+    pub zeta: Vec<ExprId>,
+    /// Symbols ζ̇.
+    pub zeta_dot: Vec<ExprId>,
+    /// Positions in ζ of the joint angles θ0 (if free-floating), θ1, …, θN.
+    pub angle_indices: Vec<usize>,
+    /// Mass matrix without the payload, N×N.
+    pub m0: Vec<Vec<ExprId>>,
+    /// Payload mass-matrix regressor: M = M0 + m·Cm.
+    pub cm: Vec<Vec<ExprId>>,
+    /// ∂M0/∂ζk, indexed [k][i][j].
+    pub dm0: Vec<Vec<Vec<ExprId>>>,
+    /// ∂Cm/∂ζk, indexed [k][i][j].
+    pub dcm: Vec<Vec<Vec<ExprId>>>,
+    /// Christoffel Coriolis matrix of M0.
+    pub h0: Vec<Vec<ExprId>>,
+    /// Christoffel Coriolis matrix of Cm: H = H0 + m·CH.
+    pub ch: Vec<Vec<ExprId>>,
+    /// Diagonal of K.
+    pub stiffness: Vec<f64>,
+    /// Modes of each link.
+    pub link_modes: Vec<LinkModes>,
+    /// The same matrices in nested (Horner) form, which is what gets emitted.
+    pub nested: Matrices,
+}
+
+impl Dynamics {
+    /// Derives M0, Cm, their partial derivatives, H0, CH and K for a model.
+    pub fn derive(model: &Model) -> Dynamics {
+        let mut s = ExprStore::new();
+        let names = model.coordinate_names();
+        let n = names.len();
+        let zeta: Vec<ExprId> = names.iter().map(|nm| s.symbol(nm)).collect();
+        let zeta_dot: Vec<ExprId> = names
+            .iter()
+            .map(|nm| s.symbol(&format!("{nm}_dot")))
+            .collect();
+        let link_modes: Vec<LinkModes> = model.links.iter().map(LinkModes::new).collect();
+        let free = model.is_free_floating();
+        let n_links = model.links.len();
+        let first_theta = if free { 2 } else { 0 };
+        let angle_indices: Vec<usize> =
+            (first_theta..first_theta + n_links + usize::from(free)).collect();
+        let theta = |i: usize| zeta[if free { 2 + i } else { i - 1 }];
+        let mut modal_index = first_theta + n_links + usize::from(free);
+        let modal_start: Vec<usize> = model
+            .links
+            .iter()
+            .map(|l| {
+                let start = modal_index;
+                modal_index += l.modes;
+                start
+            })
+            .collect();
+
+        // Frame f: 0 inertial, 1 base, 1 + i link i; its angle is the sum of these symbols.
+        let mut frame_angles: Vec<Vec<ExprId>> =
+            vec![vec![], if free { vec![theta(0)] } else { vec![] }];
+        for i in 1..=n_links {
+            let mut a = frame_angles[i].clone();
+            a.push(theta(i));
+            frame_angles.push(a);
+        }
+
+        let zero = s.zero();
+        let mut bodies: Vec<Body> = Vec::new();
+        let mut joint: Vec<Term> = Vec::new();
+        if let BaseKind::FreeFloating { mass, .. } = model.base.kind {
+            let r0 = vec![Term {
+                frame: 0,
+                shape: Shape::One,
+                v: [zeta[0], zeta[1]],
+            }];
+            bodies.push(Body {
+                terms: r0.clone(),
+                gram: point_gram(mass),
+                payload: false,
+            });
+            joint = r0;
+        }
+        let l0 = s.num(model.base.joint_offset);
+        joint.push(Term {
+            frame: 1,
+            shape: Shape::One,
+            v: [l0, zero],
+        });
+
+        for (i, (link, lm)) in model.links.iter().zip(&link_modes).enumerate() {
+            let frame = 2 + i;
+            if link.hub_mass > 0.0 {
+                bodies.push(Body {
+                    terms: joint.clone(),
+                    gram: point_gram(link.hub_mass),
+                    payload: false,
+                });
+            }
+            let one = s.num(1.0);
+            let mut field = joint.clone();
+            field.push(Term {
+                frame,
+                shape: Shape::X,
+                v: [one, zero],
+            });
+            let q: Vec<ExprId> = (0..link.modes).map(|j| zeta[modal_start[i] + j]).collect();
+            for (j, &qj) in q.iter().enumerate() {
+                field.push(Term {
+                    frame,
+                    shape: Shape::Phi(j),
+                    v: [zero, qj],
+                });
+            }
+            bodies.push(Body {
+                terms: field,
+                gram: beam_gram(link.density, lm),
+                payload: false,
+            });
+            let l = s.num(link.length);
+            let tip: Vec<(ExprId, f64)> = q
+                .iter()
+                .zip(&lm.modes)
+                .map(|(&qj, m)| (qj, m.tip))
+                .collect();
+            let deflection = s.linear(&tip);
+            joint.push(Term {
+                frame,
+                shape: Shape::One,
+                v: [l, deflection],
+            });
+        }
+        debug_assert!(model
+            .links
+            .iter()
+            .all(|l| l.boundary != Boundary::Rigid || l.modes == 0));
+        bodies.push(Body {
+            terms: joint,
+            gram: point_gram(1.0),
+            payload: true,
+        });
+
+        let syms: Vec<SymId> = zeta
+            .iter()
+            .map(|&z| s.as_symbol(z).expect("symbol"))
+            .collect();
+        let mut m0 = vec![vec![zero; n]; n];
+        let mut cm = vec![vec![zero; n]; n];
+        for body in &bodies {
+            let jac: Vec<Vec<Term>> = (0..n)
+                .map(|k| jacobian_column(&mut s, &body.terms, &frame_angles, syms[k], zeta[k]))
+                .collect();
+            let target = if body.payload { &mut cm } else { &mut m0 };
+            for a in 0..n {
+                for b in a..n {
+                    let e = gram_dot(&mut s, &jac[a], &jac[b], &*body.gram, &frame_angles);
+                    let sum = s.add2(target[a][b], e);
+                    target[a][b] = sum;
+                }
+            }
+        }
+        if let BaseKind::FreeFloating { inertia, .. } = model.base.kind {
+            let j0 = s.num(inertia);
+            m0[2][2] = s.add2(m0[2][2], j0);
+        }
+        for mat in [&mut m0, &mut cm] {
+            symmetrize_expanded(&mut s, mat);
+        }
+        let partials = |s: &mut ExprStore, mat: &Vec<Vec<ExprId>>| -> Vec<Vec<Vec<ExprId>>> {
+            syms.iter()
+                .map(|&k| {
+                    mat.iter()
+                        .map(|row| row.iter().map(|&e| s.diff(e, k)).collect())
+                        .collect()
+                })
+                .collect()
+        };
+        let dm0 = partials(&mut s, &m0);
+        let dcm = partials(&mut s, &cm);
+        let h0 = christoffel(&mut s, &dm0, &zeta_dot);
+        let ch = christoffel(&mut s, &dcm, &zeta_dot);
+
+        let mut stiffness = vec![0.0; n];
+        for (i, lm) in link_modes.iter().enumerate() {
+            for (j, m) in lm.modes.iter().enumerate() {
+                stiffness[modal_start[i] + j] = m.stiffness;
+            }
+        }
+        let mat = |s: &mut ExprStore, m: &Vec<Vec<ExprId>>| -> Vec<Vec<ExprId>> {
+            m.iter()
+                .map(|row| row.iter().map(|&e| s.horner(e)).collect())
+                .collect()
+        };
+        let nested = Matrices {
+            m0: mat(&mut s, &m0),
+            cm: mat(&mut s, &cm),
+            dm0: dm0.iter().map(|m| mat(&mut s, m)).collect(),
+            dcm: dcm.iter().map(|m| mat(&mut s, m)).collect(),
+            h0: mat(&mut s, &h0),
+            ch: mat(&mut s, &ch),
+        };
+        Dynamics {
+            store: s,
+            names,
+            zeta,
+            zeta_dot,
+            angle_indices,
+            m0,
+            cm,
+            dm0,
+            dcm,
+            h0,
+            ch,
+            stiffness,
+            link_modes,
+            nested,
+        }
+    }
+
+    /// Number of generalized coordinates.
+    pub fn dof(&self) -> usize {
+        self.names.len()
+    }
+}
+
+/// Expands the upper triangle to canonical sums of monomials and mirrors it.
+fn symmetrize_expanded(s: &mut ExprStore, mat: &mut [Vec<ExprId>]) {
+    for (a, row) in mat.iter_mut().enumerate() {
+        for e in row.iter_mut().skip(a) {
+            *e = s.expand(*e);
+        }
+    }
+    let upper: Vec<Vec<ExprId>> = mat.to_vec();
+    for (a, row) in mat.iter_mut().enumerate() {
+        for (b, e) in row.iter_mut().enumerate().take(a) {
+            *e = upper[b][a];
+        }
+    }
+}
+
+fn point_gram(mass: f64) -> Box<dyn Fn(Shape, Shape) -> f64> {
+    Box::new(move |a, b| match (a, b) {
+        (Shape::One, Shape::One) => mass,
+        _ => unreachable!("point masses have only the constant shape"),
+    })
+}
+
+fn beam_gram(rho: f64, lm: &LinkModes) -> Box<dyn Fn(Shape, Shape) -> f64> {
+    let l = lm.length;
+    let integral: Vec<f64> = lm.modes.iter().map(|m| m.integral).collect();
+    let moment: Vec<f64> = lm.modes.iter().map(|m| m.first_moment).collect();
+    Box::new(move |a, b| {
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        rho * match (a, b) {
+            (Shape::One, Shape::One) => l,
+            (Shape::One, Shape::X) => l * l / 2.0,
+            (Shape::X, Shape::X) => l * l * l / 3.0,
+            (Shape::One, Shape::Phi(j)) => integral[j],
+            (Shape::X, Shape::Phi(j)) => moment[j],
+            // Mode shapes are orthogonal with ∫φ² = l (MODEL.md §1).
+            (Shape::Phi(i), Shape::Phi(j)) => {
+                if i == j {
+                    l
+                } else {
+                    0.0
+                }
+            }
+            _ => unreachable!("shapes are ordered"),
+        }
+    })
+}
+
+/// `∂r/∂ζk` of a position given as terms.
+fn jacobian_column(
+    s: &mut ExprStore,
+    terms: &[Term],
+    frames: &[Vec<ExprId>],
+    sym: SymId,
+    var: ExprId,
+) -> Vec<Term> {
+    let mut out: Vec<Term> = Vec::new();
+    let mut push = |s: &mut ExprStore, t: Term| {
+        if t.v.iter().all(|&c| s.as_num(c) == Some(0.0)) {
+            return;
+        }
+        if let Some(e) = out
+            .iter_mut()
+            .find(|e| e.frame == t.frame && e.shape == t.shape)
+        {
+            e.v = [s.add2(e.v[0], t.v[0]), s.add2(e.v[1], t.v[1])];
+        } else {
+            out.push(t);
+        }
+    };
+    for t in terms {
+        let dv = [s.diff(t.v[0], sym), s.diff(t.v[1], sym)];
+        push(
+            s,
+            Term {
+                frame: t.frame,
+                shape: t.shape,
+                v: dv,
+            },
+        );
+        if frames[t.frame].contains(&var) {
+            // ∂/∂α R(α)v = R(α)·(−v_y, v_x).
+            let rot = [s.neg(t.v[1]), t.v[0]];
+            push(
+                s,
+                Term {
+                    frame: t.frame,
+                    shape: t.shape,
+                    v: rot,
+                },
+            );
+        }
+    }
+    out
+}
+
+/// `∫ρ (Σ R(α_a)u_a b_a)·(Σ R(α_b)v_b b_b)`.
+fn gram_dot(
+    s: &mut ExprStore,
+    ja: &[Term],
+    jb: &[Term],
+    gram: &dyn Fn(Shape, Shape) -> f64,
+    frames: &[Vec<ExprId>],
+) -> ExprId {
+    let mut parts = Vec::new();
+    for ta in ja {
+        for tb in jb {
+            let g = gram(ta.shape, tb.shape);
+            if g == 0.0 {
+                continue;
+            }
+            let [ux, uy] = ta.v;
+            let [vx, vy] = tb.v;
+            let a = s.mul2(ux, vx);
+            let b = s.mul2(uy, vy);
+            let dot = s.add2(a, b);
+            let c = s.mul2(ux, vy);
+            let d = s.mul2(uy, vx);
+            let cross = s.sub(c, d);
+            let rel = relative_angle(s, &frames[ta.frame], &frames[tb.frame]);
+            let cos = s.cos(rel);
+            let sin = s.sin(rel);
+            let cd = s.mul2(cos, dot);
+            let sc = s.mul2(sin, cross);
+            let e = s.sub(cd, sc);
+            parts.push((e, g));
+        }
+    }
+    s.linear(&parts)
+}
+
+/// `α_b − α_a` for frames whose angles are sums of joint angles.
+fn relative_angle(s: &mut ExprStore, a: &[ExprId], b: &[ExprId]) -> ExprId {
+    let mut ops: Vec<(ExprId, f64)> = b.iter().map(|&x| (x, 1.0)).collect();
+    ops.extend(a.iter().map(|&x| (x, -1.0)));
+    s.linear(&ops)
+}
+
+/// `Hᵢⱼ = Σₖ ½(∂ₖMᵢⱼ + ∂ⱼMᵢₖ − ∂ᵢMⱼₖ) ζ̇ₖ`.
+fn christoffel(
+    s: &mut ExprStore,
+    dm: &[Vec<Vec<ExprId>>],
+    zeta_dot: &[ExprId],
+) -> Vec<Vec<ExprId>> {
+    let n = zeta_dot.len();
+    let mut h = vec![vec![s.zero(); n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            let mut ops = Vec::new();
+            for k in 0..n {
+                let gamma =
+                    s.linear(&[(dm[k][i][j], 0.5), (dm[j][i][k], 0.5), (dm[i][j][k], -0.5)]);
+                let p = s.mul2(gamma, zeta_dot[k]);
+                ops.push((p, 1.0));
+            }
+            h[i][j] = s.linear(&ops);
+        }
+    }
+    h
+}

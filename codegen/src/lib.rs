@@ -1,0 +1,25 @@
+//! flexarm's dynamics generator: model file → symbolic Lagrangian → flat Rust.
+//!
+//! [`model`] reads the file, [`dynamics`] derives the matrices on the hash-consed
+//! [`expr`] store, [`cse`] lowers them to shared binary operations and [`emit`] writes
+//! the crate; [`listing`] renders the expressions for snapshot review.
+
+pub mod cse;
+pub mod dynamics;
+pub mod emit;
+pub mod expr;
+pub mod listing;
+pub mod model;
+pub mod modes;
+pub mod quadrature;
+
+pub use dynamics::Dynamics;
+pub use emit::GeneratedCrate;
+pub use model::{Model, ModelError};
+
+/// Derives and emits the crate of a model; `source` is the model path written in headers.
+pub fn generate(model: &Model, source: &str) -> (Dynamics, GeneratedCrate) {
+    let dynamics = Dynamics::derive(model);
+    let krate = emit::generate_crate(model, &dynamics, source);
+    (dynamics, krate)
+}

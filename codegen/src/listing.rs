@@ -1,0 +1,62 @@
+//! A readable listing of a model's symbolic matrices and constants, for snapshot review.
+
+use crate::dynamics::Dynamics;
+use crate::expr::fmt_num;
+use std::fmt::Write as _;
+
+/// Every nonzero entry of M0, Cm (upper triangle; both are symmetric), H0 and CH, and the
+/// modal constants, one per line.
+pub fn listing(d: &Dynamics) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "coordinates: {}", d.names.join(", "));
+    let _ = writeln!(out, "\n# stiffness (diagonal of K)");
+    for (name, k) in d.names.iter().zip(&d.stiffness) {
+        if *k != 0.0 {
+            let _ = writeln!(out, "K[{name}] = {}", fmt_num(*k));
+        }
+    }
+    let _ = writeln!(out, "\n# modal constants");
+    for (i, lm) in d.link_modes.iter().enumerate() {
+        for (j, m) in lm.modes.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "link {} mode {}: beta = {}, sigma = {}, tip = {}, integral = {}, first_moment = {}, stiffness = {}",
+                i + 1,
+                j + 1,
+                fmt_num(m.beta),
+                fmt_num(m.sigma),
+                fmt_num(m.tip),
+                fmt_num(m.integral),
+                fmt_num(m.first_moment),
+                fmt_num(m.stiffness)
+            );
+        }
+    }
+    for (title, mat, symmetric) in [
+        ("M0", &d.m0, true),
+        ("Cm", &d.cm, true),
+        ("H0", &d.h0, false),
+        ("CH", &d.ch, false),
+    ] {
+        let _ = writeln!(
+            out,
+            "\n# {title}{}",
+            if symmetric { " (upper triangle)" } else { "" }
+        );
+        for (i, row) in mat.iter().enumerate() {
+            for (j, &e) in row.iter().enumerate() {
+                if (symmetric && j < i) || d.store.as_num(e) == Some(0.0) {
+                    continue;
+                }
+                let _ = writeln!(
+                    out,
+                    "{title}[{},{}] = {}",
+                    d.names[i],
+                    d.names[j],
+                    d.store.display(e)
+                );
+            }
+        }
+    }
+    out
+}

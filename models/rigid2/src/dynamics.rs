@@ -1,0 +1,392 @@
+//! The model's dynamics; see the crate documentation. Generated from models/rigid2.toml; do not edit.
+#![allow(clippy::approx_constant)]
+
+/// Number of generalized coordinates.
+pub const DOF: usize = 5;
+
+/// Number of joint angles whose sine and cosine the functions take.
+pub const ANGLES: usize = 3;
+
+/// Coordinate names in ζ order.
+pub const COORDINATES: [&str; DOF] = ["x0", "y0", "theta0", "theta1", "theta2"];
+
+/// Positions in ζ of the joint angles of [`Trig`].
+pub const ANGLE_INDICES: [usize; ANGLES] = [2, 3, 4];
+
+/// True when the base is free-floating (ζ starts with x0, y0, θ0).
+pub const FREE_FLOATING: bool = true;
+
+/// Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi βij⁴ li.
+pub const STIFFNESS: [f64; DOF] = [0.0, 0.0, 0.0, 0.0, 0.0];
+
+/// Sines and cosines of the joint angles theta0, theta1, theta2, the only transcendental inputs.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Trig {
+    /// Sines, in [`ANGLE_INDICES`] order.
+    pub sin: [f64; ANGLES],
+    /// Cosines, in [`ANGLE_INDICES`] order.
+    pub cos: [f64; ANGLES],
+}
+
+impl Trig {
+    /// Evaluates the sines and cosines at ζ.
+    #[cfg(feature = "std")]
+    pub fn new(zeta: &[f64; DOF]) -> Trig {
+        let (s0, c0) = zeta[2].sin_cos();
+        let (s1, c1) = zeta[3].sin_cos();
+        let (s2, c2) = zeta[4].sin_cos();
+        Trig {
+            sin: [s0, s1, s2],
+            cos: [c0, c1, c2],
+        }
+    }
+}
+
+/// Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (MODEL.md §2).
+#[inline]
+pub fn mass_matrix(
+    zeta: &[f64; DOF],
+    trig: &Trig,
+    m0: &mut [[f64; DOF]; DOF],
+    cm: &mut [[f64; DOF]; DOF],
+) {
+    let _ = zeta;
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t0 * c2 + (t1 * s2);
+    let t3 = t2 * -3.75;
+    let t4 = t1 * c2 - (t0 * s2);
+    let t5 = t4 * 3.75;
+    let t6 = c2 * 15.0;
+    let t7 = c2 * 7.5;
+    let t8 = 6.249999999999999 + t7;
+    let t9 = t2 * -2.5;
+    let t10 = t4 * 2.5;
+    let t11 = c2 * 10.0;
+    let t12 = c2 * 5.0;
+    let t13 = 6.25 + t12;
+    let t14 = t0 * -19.0 - (t2 * 3.75);
+    let t15 = t5 + (t1 * 19.0);
+    let t16 = c1 * c2 - (s1 * s2);
+    let t17 = 7.5 * t16;
+    let t18 = 6.249999999999999 + (t7 + t17);
+    let t19 = t0 * -2.0 - (t2 * 2.5);
+    let t20 = t10 + (t1 * 2.0);
+    let t21 = 5.0 * t16;
+    let t22 = 6.25 + (t12 + t21);
+    let t23 = t14 - (s0 * 37.0);
+    let t24 = t15 + (c0 * 37.0);
+    let t25 = 38.916666666666664 + (t6 + (t17 + (c1 * 38.0)));
+    let t26 = t19 - (s0 * 2.0);
+    let t27 = t20 + (c0 * 2.0);
+    let t28 = 10.25 + (t11 + (t21 + (c1 * 4.0)));
+    *m0 = [[0.0; DOF]; DOF];
+    *cm = [[0.0; DOF]; DOF];
+    m0[0][0] = 58.5;
+    m0[0][2] = t23;
+    m0[0][3] = t14;
+    m0[0][4] = t3;
+    m0[1][1] = 58.5;
+    m0[1][2] = t24;
+    m0[1][3] = t15;
+    m0[1][4] = t5;
+    m0[2][0] = t23;
+    m0[2][1] = t24;
+    m0[2][2] = 147.91666666666666 + (t6 + (c1 * 76.0 + (15.0 * t16)));
+    m0[2][3] = t25;
+    m0[2][4] = t18;
+    m0[3][0] = t14;
+    m0[3][1] = t15;
+    m0[3][2] = t25;
+    m0[3][3] = 38.916666666666664 + t6;
+    m0[3][4] = t8;
+    m0[4][0] = t3;
+    m0[4][1] = t5;
+    m0[4][2] = t18;
+    m0[4][3] = t8;
+    m0[4][4] = 6.249999999999999;
+    cm[0][0] = 1.0;
+    cm[0][2] = t26;
+    cm[0][3] = t19;
+    cm[0][4] = t9;
+    cm[1][1] = 1.0;
+    cm[1][2] = t27;
+    cm[1][3] = t20;
+    cm[1][4] = t10;
+    cm[2][0] = t26;
+    cm[2][1] = t27;
+    cm[2][2] = 14.25 + (t11 + (c1 * 8.0 + (10.0 * t16)));
+    cm[2][3] = t28;
+    cm[2][4] = t22;
+    cm[3][0] = t19;
+    cm[3][1] = t20;
+    cm[3][2] = t28;
+    cm[3][3] = 10.25 + t11;
+    cm[3][4] = t13;
+    cm[4][0] = t9;
+    cm[4][1] = t10;
+    cm[4][2] = t22;
+    cm[4][3] = t13;
+    cm[4][4] = 6.25;
+}
+
+/// Christoffel Coriolis matrix split by payload mass: H = H0 + m·CH, so Ṁ − 2H is skew.
+#[inline]
+pub fn coriolis_matrix(
+    zeta: &[f64; DOF],
+    zeta_dot: &[f64; DOF],
+    trig: &Trig,
+    h0: &mut [[f64; DOF]; DOF],
+    ch: &mut [[f64; DOF]; DOF],
+) {
+    let _ = zeta;
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t1 * c2 - (t0 * s2);
+    let theta0_dot = zeta_dot[2];
+    let theta1_dot = zeta_dot[3];
+    let theta2_dot = zeta_dot[4];
+    let t3 = theta0_dot + theta1_dot;
+    let t4 = theta2_dot + t3;
+    let t5 = -(t2 * t4);
+    let t6 = t0 * c2 + (t1 * s2);
+    let t7 = -(t4 * t6);
+    let t8 = s1 * c2 + (c1 * s2);
+    let t9 = s2 * 7.5;
+    let t10 = s2 * theta2_dot;
+    let t11 = -(s2 * t4);
+    let t12 = s2 * 5.0;
+    let t13 = t2 * 3.75;
+    let t14 = t1 * -19.0 - t13;
+    let t15 = theta2_dot * t13;
+    let t16 = 3.75 * t6;
+    let t17 = t0 * -19.0 - t16;
+    let t18 = theta2_dot * t16;
+    let t19 = s1 * -38.0 - (t8 * 7.5);
+    let t20 = (-t8) - s2;
+    let t21 = theta2_dot * t20;
+    let t22 = 7.5 * t21;
+    let t23 = theta0_dot * (-t20);
+    let t24 = t2 * 2.5;
+    let t25 = t1 * -2.0 - t24;
+    let t26 = theta2_dot * t24;
+    let t27 = t6 * 2.5;
+    let t28 = t0 * -2.0 - t27;
+    let t29 = theta2_dot * t27;
+    let t30 = s1 * -4.0 - (t8 * 5.0);
+    let t31 = 5.0 * t21;
+    *h0 = [[0.0; DOF]; DOF];
+    *ch = [[0.0; DOF]; DOF];
+    h0[0][2] = theta0_dot * (t14 - (c0 * 37.0)) + (theta1_dot * t14) - t15;
+    h0[0][3] = t3 * t14 - t15;
+    h0[0][4] = t5 * 3.75;
+    h0[1][2] = theta0_dot * (t17 - (s0 * 37.0)) + (theta1_dot * t17) - t18;
+    h0[1][3] = t3 * t17 - t18;
+    h0[1][4] = 3.75 * t7;
+    h0[2][2] = theta1_dot * t19 + t22;
+    h0[2][3] = t22 + (t3 * t19);
+    h0[2][4] = t4 * (t8 * -7.5 - t9);
+    h0[3][2] = theta0_dot * (-t19) - (theta2_dot * t9);
+    h0[3][3] = -7.5 * t10;
+    h0[3][4] = 7.5 * t11;
+    h0[4][2] = theta1_dot * t9 + (7.5 * t23);
+    h0[4][3] = t3 * t9;
+    ch[0][2] = theta1_dot * t25 + (theta0_dot * (t25 - (c0 * 2.0)) - t26);
+    ch[0][3] = t3 * t25 - t26;
+    ch[0][4] = t5 * 2.5;
+    ch[1][2] = theta1_dot * t28 + (theta0_dot * (t28 - (s0 * 2.0)) - t29);
+    ch[1][3] = t3 * t28 - t29;
+    ch[1][4] = t7 * 2.5;
+    ch[2][2] = theta1_dot * t30 + t31;
+    ch[2][3] = t31 + (t3 * t30);
+    ch[2][4] = t4 * (t8 * -5.0 - t12);
+    ch[3][2] = theta0_dot * (-t30) - (theta2_dot * t12);
+    ch[3][3] = t10 * -5.0;
+    ch[3][4] = t11 * 5.0;
+    ch[4][2] = theta1_dot * t12 + (5.0 * t23);
+    ch[4][3] = t3 * t12;
+}
+
+/// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
+#[inline]
+pub fn mass_matrix_partials(
+    zeta: &[f64; DOF],
+    trig: &Trig,
+    dm0: &mut [[[f64; DOF]; DOF]; DOF],
+    dcm: &mut [[[f64; DOF]; DOF]; DOF],
+) {
+    let _ = zeta;
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t1 * c2 - (t0 * s2);
+    let t3 = t2 * -3.75;
+    let t4 = t0 * c2 + (t1 * s2);
+    let t5 = -3.75 * t4;
+    let t6 = s1 * c2 + (c1 * s2);
+    let t7 = t6 * -7.5;
+    let t8 = (-t6) - s2;
+    let t9 = t8 * 7.5;
+    let t10 = s2 * -7.5;
+    let t11 = t2 * -2.5;
+    let t12 = t4 * -2.5;
+    let t13 = t6 * -5.0;
+    let t14 = t8 * 5.0;
+    let t15 = s2 * -5.0;
+    let t16 = t1 * -19.0 - (t2 * 3.75);
+    let t17 = t0 * -19.0 - (t4 * 3.75);
+    let t18 = s1 * -38.0 - (t6 * 7.5);
+    let t19 = t7 - (s2 * 15.0);
+    let t20 = t1 * -2.0 - (t2 * 2.5);
+    let t21 = t0 * -2.0 - (t4 * 2.5);
+    let t22 = s1 * -4.0 - (t6 * 5.0);
+    let t23 = t13 - (s2 * 10.0);
+    let t24 = t16 - (c0 * 37.0);
+    let t25 = t17 - (s0 * 37.0);
+    let t26 = t20 - (c0 * 2.0);
+    let t27 = t21 - (s0 * 2.0);
+    *dm0 = [[[0.0; DOF]; DOF]; DOF];
+    *dcm = [[[0.0; DOF]; DOF]; DOF];
+    dm0[2][0][2] = t24;
+    dm0[2][0][3] = t16;
+    dm0[2][0][4] = t3;
+    dm0[2][1][2] = t25;
+    dm0[2][1][3] = t17;
+    dm0[2][1][4] = t5;
+    dm0[2][2][0] = t24;
+    dm0[2][2][1] = t25;
+    dm0[2][3][0] = t16;
+    dm0[2][3][1] = t17;
+    dm0[2][4][0] = t3;
+    dm0[2][4][1] = t5;
+    dm0[3][0][2] = t16;
+    dm0[3][0][3] = t16;
+    dm0[3][0][4] = t3;
+    dm0[3][1][2] = t17;
+    dm0[3][1][3] = t17;
+    dm0[3][1][4] = t5;
+    dm0[3][2][0] = t16;
+    dm0[3][2][1] = t17;
+    dm0[3][2][2] = s1 * -76.0 - (t6 * 15.0);
+    dm0[3][2][3] = t18;
+    dm0[3][2][4] = t7;
+    dm0[3][3][0] = t16;
+    dm0[3][3][1] = t17;
+    dm0[3][3][2] = t18;
+    dm0[3][4][0] = t3;
+    dm0[3][4][1] = t5;
+    dm0[3][4][2] = t7;
+    dm0[4][0][2] = t3;
+    dm0[4][0][3] = t3;
+    dm0[4][0][4] = t3;
+    dm0[4][1][2] = t5;
+    dm0[4][1][3] = t5;
+    dm0[4][1][4] = t5;
+    dm0[4][2][0] = t3;
+    dm0[4][2][1] = t5;
+    dm0[4][2][2] = t8 * 15.0;
+    dm0[4][2][3] = t19;
+    dm0[4][2][4] = t9;
+    dm0[4][3][0] = t3;
+    dm0[4][3][1] = t5;
+    dm0[4][3][2] = t19;
+    dm0[4][3][3] = s2 * -15.0;
+    dm0[4][3][4] = t10;
+    dm0[4][4][0] = t3;
+    dm0[4][4][1] = t5;
+    dm0[4][4][2] = t9;
+    dm0[4][4][3] = t10;
+    dcm[2][0][2] = t26;
+    dcm[2][0][3] = t20;
+    dcm[2][0][4] = t11;
+    dcm[2][1][2] = t27;
+    dcm[2][1][3] = t21;
+    dcm[2][1][4] = t12;
+    dcm[2][2][0] = t26;
+    dcm[2][2][1] = t27;
+    dcm[2][3][0] = t20;
+    dcm[2][3][1] = t21;
+    dcm[2][4][0] = t11;
+    dcm[2][4][1] = t12;
+    dcm[3][0][2] = t20;
+    dcm[3][0][3] = t20;
+    dcm[3][0][4] = t11;
+    dcm[3][1][2] = t21;
+    dcm[3][1][3] = t21;
+    dcm[3][1][4] = t12;
+    dcm[3][2][0] = t20;
+    dcm[3][2][1] = t21;
+    dcm[3][2][2] = s1 * -8.0 - (t6 * 10.0);
+    dcm[3][2][3] = t22;
+    dcm[3][2][4] = t13;
+    dcm[3][3][0] = t20;
+    dcm[3][3][1] = t21;
+    dcm[3][3][2] = t22;
+    dcm[3][4][0] = t11;
+    dcm[3][4][1] = t12;
+    dcm[3][4][2] = t13;
+    dcm[4][0][2] = t11;
+    dcm[4][0][3] = t11;
+    dcm[4][0][4] = t11;
+    dcm[4][1][2] = t12;
+    dcm[4][1][3] = t12;
+    dcm[4][1][4] = t12;
+    dcm[4][2][0] = t11;
+    dcm[4][2][1] = t12;
+    dcm[4][2][2] = t8 * 10.0;
+    dcm[4][2][3] = t23;
+    dcm[4][2][4] = t14;
+    dcm[4][3][0] = t11;
+    dcm[4][3][1] = t12;
+    dcm[4][3][2] = t23;
+    dcm[4][3][3] = s2 * -10.0;
+    dcm[4][3][4] = t15;
+    dcm[4][4][0] = t11;
+    dcm[4][4][1] = t12;
+    dcm[4][4][2] = t14;
+    dcm[4][4][3] = t15;
+}
+
+/// Modal constants computed at generation time (∫φ² = l for every mode).
+pub mod modal {}
+
+/// Physical parameters of the model file.
+pub mod parameters {
+    /// Base mass m0 (kg).
+    pub const BASE_MASS: f64 = 40.0;
+    /// Base moment of inertia J0 (kg·m²).
+    pub const BASE_INERTIA: f64 = 35.0;
+    /// Base centre of mass to joint 1 (m).
+    pub const JOINT_OFFSET: f64 = 2.0;
+    /// Number of links.
+    pub const LINKS: usize = 2;
+    /// Link lengths l (m).
+    pub const LENGTH: [f64; LINKS] = [2.0, 2.5];
+    /// Linear densities ρ (kg/m).
+    pub const DENSITY: [f64; LINKS] = [4.0, 1.2];
+    /// Flexural rigidities EI (N·m²), 0 for rigid links.
+    pub const FLEXURAL_RIGIDITY: [f64; LINKS] = [0.0, 0.0];
+    /// Hub point masses at each link's root joint (kg).
+    pub const HUB_MASS: [f64; LINKS] = [5.0, 2.5];
+    /// Retained modes per link.
+    pub const MODES: [usize; LINKS] = [0, 0];
+    /// Boundary conditions per link.
+    pub const BOUNDARY: [&str; LINKS] = ["rigid", "rigid"];
+}

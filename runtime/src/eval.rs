@@ -1,0 +1,119 @@
+//! `flexarm eval`: the generated matrices at one state, for cross-checks against other
+//! derivations.
+
+use crate::model::GeneratedModel;
+use serde::Serialize;
+
+/// The matrices at one state. Key names are a stable interface.
+#[derive(Debug, Serialize)]
+pub struct Evaluation {
+    /// Model name.
+    pub model: &'static str,
+    /// Coordinate names in ζ order.
+    pub coordinates: Vec<&'static str>,
+    /// The state ζ.
+    pub zeta: Vec<f64>,
+    /// The rates ζ̇.
+    pub zeta_dot: Vec<f64>,
+    /// Mass matrix without payload.
+    #[serde(rename = "M0")]
+    pub m0: Vec<Vec<f64>>,
+    /// Payload regressor of the mass matrix.
+    #[serde(rename = "Cm")]
+    pub cm: Vec<Vec<f64>>,
+    /// Coriolis matrix without payload.
+    #[serde(rename = "H0")]
+    pub h0: Vec<Vec<f64>>,
+    /// Payload regressor of the Coriolis matrix.
+    #[serde(rename = "CH")]
+    pub ch: Vec<Vec<f64>>,
+    /// Stiffness matrix.
+    #[serde(rename = "K")]
+    pub k: Vec<Vec<f64>>,
+}
+
+/// A state vector that does not fit the model.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum EvalError {
+    /// Wrong number of values.
+    #[error("{arg}: model {model} needs {expected} comma-separated numbers ({names}), got {got}")]
+    WrongLength {
+        /// The argument.
+        arg: &'static str,
+        /// The model.
+        model: &'static str,
+        /// Values needed.
+        expected: usize,
+        /// Values given.
+        got: usize,
+        /// Coordinate names.
+        names: String,
+    },
+    /// A value that is NaN or infinite.
+    #[error("{arg}: value {index} ({name}) must be finite, got {value}")]
+    NotFinite {
+        /// The argument.
+        arg: &'static str,
+        /// Position in the vector.
+        index: usize,
+        /// Coordinate name.
+        name: &'static str,
+        /// The value.
+        value: f64,
+    },
+}
+
+fn to_array<M: GeneratedModel<N>, const N: usize>(
+    arg: &'static str,
+    v: &[f64],
+) -> Result<[f64; N], EvalError> {
+    let a: [f64; N] = v.try_into().map_err(|_| EvalError::WrongLength {
+        arg,
+        model: M::NAME,
+        expected: N,
+        got: v.len(),
+        names: M::COORDINATES.join(","),
+    })?;
+    if let Some(index) = a.iter().position(|x| !x.is_finite()) {
+        return Err(EvalError::NotFinite {
+            arg,
+            index,
+            name: M::COORDINATES[index],
+            value: a[index],
+        });
+    }
+    Ok(a)
+}
+
+fn rows<const N: usize>(m: &[[f64; N]; N]) -> Vec<Vec<f64>> {
+    m.iter().map(|r| r.to_vec()).collect()
+}
+
+/// Evaluates M0, Cm, H0, CH and K of model `M` at (ζ, ζ̇).
+pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
+    zeta: &[f64],
+    zeta_dot: &[f64],
+) -> Result<Evaluation, EvalError> {
+    let z = to_array::<M, N>("--zeta", zeta)?;
+    let zd = to_array::<M, N>("--zeta-dot", zeta_dot)?;
+    let trig = M::trig(&z);
+    let (mut m0, mut cm, mut h0, mut ch) =
+        ([[0.0; N]; N], [[0.0; N]; N], [[0.0; N]; N], [[0.0; N]; N]);
+    M::mass_matrix(&z, &trig, &mut m0, &mut cm);
+    M::coriolis_matrix(&z, &zd, &trig, &mut h0, &mut ch);
+    let mut k = [[0.0; N]; N];
+    for (i, row) in k.iter_mut().enumerate() {
+        row[i] = M::STIFFNESS[i];
+    }
+    Ok(Evaluation {
+        model: M::NAME,
+        coordinates: M::COORDINATES.to_vec(),
+        zeta: z.to_vec(),
+        zeta_dot: zd.to_vec(),
+        m0: rows(&m0),
+        cm: rows(&cm),
+        h0: rows(&h0),
+        ch: rows(&ch),
+        k: rows(&k),
+    })
+}
