@@ -1,25 +1,23 @@
 //! A readable listing of a model's symbolic matrices and constants, for snapshot review.
 
 use crate::dynamics::Dynamics;
-use crate::expr::fmt_num;
+use crate::expr::{fmt_num, ExprId};
 use std::fmt::Write as _;
 
-/// Every nonzero entry of M0, Cm (upper triangle; both are symmetric), H0 and CH, and the
-/// modal constants, one per line.
-pub fn listing(d: &Dynamics) -> String {
-    let mut out = String::new();
-    let _ = writeln!(out, "coordinates: {}", d.names.join(", "));
-    let _ = writeln!(out, "\n# stiffness (diagonal of K)");
+/// The listing in sections: `constants` (coordinates, stiffness, modal constants), then every
+/// nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`, one per line.
+pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
+    let mut constants = String::new();
+    let _ = writeln!(constants, "coordinates: {}", d.names.join(", "));
     for (name, k) in d.names.iter().zip(&d.stiffness) {
         if *k != 0.0 {
-            let _ = writeln!(out, "K[{name}] = {}", fmt_num(*k));
+            let _ = writeln!(constants, "K[{name}] = {}", fmt_num(*k));
         }
     }
-    let _ = writeln!(out, "\n# modal constants");
     for (i, lm) in d.link_modes.iter().enumerate() {
         for (j, m) in lm.modes.iter().enumerate() {
             let _ = writeln!(
-                out,
+                constants,
                 "link {} mode {}: beta = {}, sigma = {}, tip = {}, integral = {}, first_moment = {}, stiffness = {}",
                 i + 1,
                 j + 1,
@@ -32,30 +30,40 @@ pub fn listing(d: &Dynamics) -> String {
             );
         }
     }
+    let mut out = vec![("constants", constants)];
     for (title, mat, symmetric) in [
         ("M0", &d.m0, true),
         ("Cm", &d.cm, true),
         ("H0", &d.h0, false),
         ("CH", &d.ch, false),
     ] {
-        let _ = writeln!(
-            out,
-            "\n# {title}{}",
-            if symmetric { " (upper triangle)" } else { "" }
-        );
-        for (i, row) in mat.iter().enumerate() {
-            for (j, &e) in row.iter().enumerate() {
-                if (symmetric && j < i) || d.store.as_num(e) == Some(0.0) {
-                    continue;
-                }
-                let _ = writeln!(
-                    out,
-                    "{title}[{},{}] = {}",
-                    d.names[i],
-                    d.names[j],
-                    d.store.display(e)
-                );
+        out.push((title, entries(d, title, mat, symmetric)));
+    }
+    out
+}
+
+/// The whole listing as one text.
+pub fn listing(d: &Dynamics) -> String {
+    sections(d)
+        .into_iter()
+        .map(|(title, body)| format!("# {title}\n{body}\n"))
+        .collect()
+}
+
+fn entries(d: &Dynamics, title: &str, mat: &[Vec<ExprId>], symmetric: bool) -> String {
+    let mut out = String::new();
+    for (i, row) in mat.iter().enumerate() {
+        for (j, &e) in row.iter().enumerate() {
+            if (symmetric && j < i) || d.store.as_num(e) == Some(0.0) {
+                continue;
             }
+            let _ = writeln!(
+                out,
+                "{title}[{},{}] = {}",
+                d.names[i],
+                d.names[j],
+                d.store.display(e)
+            );
         }
     }
     out

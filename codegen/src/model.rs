@@ -179,16 +179,17 @@ impl Model {
                 let path = e.path().to_string();
                 let inner = e.into_inner();
                 let line = inner.span().map(|s| line_of(text, s.start));
-                let field = if path.is_empty() || path == "." {
-                    "<toml>".to_string()
-                } else {
-                    path
-                };
+                let syntax = path.is_empty() || path == ".";
+                let message = one_line(inner.message());
                 ModelError {
                     file: file.to_string(),
                     line,
-                    field,
-                    message: one_line(inner.message()),
+                    field: if syntax { "<toml>".to_string() } else { path },
+                    message: if syntax {
+                        format!("invalid TOML: {message}")
+                    } else {
+                        message
+                    },
                 }
             })?;
         let err = |field: String, message: String| ModelError {

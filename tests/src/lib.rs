@@ -1,1 +1,94 @@
+//! Shared fixtures for the physics tests: model files, random states, matrix assembly.
 
+use flexarm::GeneratedModel;
+use flexarm_codegen::Model;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use std::path::PathBuf;
+
+/// The workspace root.
+pub fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ is in the workspace")
+        .to_path_buf()
+}
+
+/// Reads `models/<name>.toml`.
+pub fn model_file(name: &str) -> Model {
+    let path = workspace_root().join("models").join(format!("{name}.toml"));
+    Model::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A seeded generator, so failures reproduce.
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    rand::SeedableRng::seed_from_u64(seed)
+}
+
+/// A random state: positions in ±2 m, angles in ±π, modal coordinates in ±0.3 m,
+/// rates in ±1 per second.
+pub fn random_state<M: GeneratedModel<N>, const N: usize>(
+    rng: &mut ChaCha8Rng,
+) -> ([f64; N], [f64; N]) {
+    let mut zeta = [0.0; N];
+    let mut zeta_dot = [0.0; N];
+    for (i, name) in M::COORDINATES.iter().enumerate() {
+        zeta[i] = if name.starts_with("theta") {
+            rng.gen_range(-std::f64::consts::PI..std::f64::consts::PI)
+        } else if name.starts_with('q') {
+            rng.gen_range(-0.3..0.3)
+        } else {
+            rng.gen_range(-2.0..2.0)
+        };
+        zeta_dot[i] = rng.gen_range(-1.0..1.0);
+    }
+    (zeta, zeta_dot)
+}
+
+/// `M = M0 + m·Cm` at ζ.
+pub fn mass_matrix<M: GeneratedModel<N>, const N: usize>(
+    zeta: &[f64; N],
+    payload: f64,
+) -> [[f64; N]; N] {
+    let (mut m0, mut cm) = ([[0.0; N]; N], [[0.0; N]; N]);
+    M::mass_matrix(zeta, &M::trig(zeta), &mut m0, &mut cm);
+    combine(&m0, &cm, payload)
+}
+
+/// `H = H0 + m·CH` at (ζ, ζ̇).
+pub fn coriolis_matrix<M: GeneratedModel<N>, const N: usize>(
+    zeta: &[f64; N],
+    zeta_dot: &[f64; N],
+    payload: f64,
+) -> [[f64; N]; N] {
+    let (mut h0, mut ch) = ([[0.0; N]; N], [[0.0; N]; N]);
+    M::coriolis_matrix(zeta, zeta_dot, &M::trig(zeta), &mut h0, &mut ch);
+    combine(&h0, &ch, payload)
+}
+
+/// `∂M/∂ζk` for every k, `[k][i][j]`.
+pub fn mass_matrix_partials<M: GeneratedModel<N>, const N: usize>(
+    zeta: &[f64; N],
+    payload: f64,
+) -> Vec<[[f64; N]; N]> {
+    let mut dm0 = Box::new([[[0.0; N]; N]; N]);
+    let mut dcm = Box::new([[[0.0; N]; N]; N]);
+    M::mass_matrix_partials(zeta, &M::trig(zeta), &mut dm0, &mut dcm);
+    (0..N).map(|k| combine(&dm0[k], &dcm[k], payload)).collect()
+}
+
+/// `a + m·b`.
+pub fn combine<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> [[f64; N]; N] {
+    let mut out = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..N {
+            out[i][j] = a[i][j] + m * b[i][j];
+        }
+    }
+    out
+}
+
+/// Largest absolute entry.
+pub fn max_abs<const N: usize>(a: &[[f64; N]; N]) -> f64 {
+    a.iter().flatten().fold(0.0, |m, x| m.max(x.abs()))
+}

@@ -29,12 +29,11 @@ pub struct Trig {
 }
 
 impl Trig {
-    /// Evaluates the sines and cosines at ζ.
-    #[cfg(feature = "std")]
+    /// Evaluates the sines and cosines at ζ (angles within ±[`SIN_COS_MAX_ABS`]).
     pub fn new(zeta: &[f64; DOF]) -> Trig {
-        let (s0, c0) = zeta[2].sin_cos();
-        let (s1, c1) = zeta[3].sin_cos();
-        let (s2, c2) = zeta[4].sin_cos();
+        let (s0, c0) = sin_cos(zeta[2]);
+        let (s1, c1) = sin_cos(zeta[3]);
+        let (s2, c2) = sin_cos(zeta[4]);
         Trig {
             sin: [s0, s1, s2],
             cos: [c0, c1, c2],
@@ -42,8 +41,47 @@ impl Trig {
     }
 }
 
-/// Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (MODEL.md §2).
+/// Largest |angle| (rad) for which [`sin_cos`] is accurate (its reduction is exact below 2²⁰·π/2).
+pub const SIN_COS_MAX_ABS: f64 = 1.0e6;
+
+/// `(sin x, cos x)` without std or libm: within 1 ulp of libm for |x| ≤ 100, 2 ulp for
+/// |x| ≤ [`SIN_COS_MAX_ABS`] (absolutely within 1e-28 near zeros of sin and cos).
 #[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    const TWO_OVER_PI: f64 = 0.636_619_772_367_581_4;
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const PIO2_1: f64 = 1.570_796_326_734_125_6;
+    const PIO2_2: f64 = 6.077_100_506_303_966e-11;
+    const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
+    const S1: f64 = -1.666_666_666_666_663_2e-1;
+    const S2: f64 = 8.333_333_333_322_49e-3;
+    const S3: f64 = -1.984_126_982_985_795e-4;
+    const S4: f64 = 2.755_731_370_707_006_8e-6;
+    const S5: f64 = -2.505_076_025_340_686_3e-8;
+    const S6: f64 = 1.589_690_995_211_55e-10;
+    const C1: f64 = 4.166_666_666_666_66e-2;
+    const C2: f64 = -1.388_888_888_887_411e-3;
+    const C3: f64 = 2.480_158_728_947_673e-5;
+    const C4: f64 = -2.755_731_435_139_066_3e-7;
+    const C5: f64 = 2.087_572_321_298_175e-9;
+    const C6: f64 = -1.135_964_755_778_819_5e-11;
+    let n = (x * TWO_OVER_PI + ROUND) - ROUND;
+    let y = ((x - n * PIO2_1) - n * PIO2_2) - n * PIO2_3;
+    let z = y * y;
+    let zz = z * z;
+    let rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6);
+    let v = z * y;
+    let sin = y + v * (S1 + z * rs);
+    let rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let one_hz = 1.0 - hz;
+    let cos = one_hz + (((1.0 - one_hz) - hz) + z * rc);
+    let quadrant = (n as i64) & 3;
+    let (s, c) = if quadrant & 1 == 1 { (cos, -sin) } else { (sin, cos) };
+    if quadrant & 2 == 2 { (-s, -c) } else { (s, c) }
+}
+
+/// Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (MODEL.md §2).
 pub fn mass_matrix(
     zeta: &[f64; DOF],
     trig: &Trig,
@@ -86,12 +124,12 @@ pub fn mass_matrix(
     let t26 = t19 - (s0 * 2.0);
     let t27 = t20 + (c0 * 2.0);
     let t28 = 10.25 + (t11 + (t21 + (c1 * 4.0)));
-    *m0 = [[0.0; DOF]; DOF];
-    *cm = [[0.0; DOF]; DOF];
     m0[0][0] = 58.5;
+    m0[0][1] = 0.0;
     m0[0][2] = t23;
     m0[0][3] = t14;
     m0[0][4] = t3;
+    m0[1][0] = 0.0;
     m0[1][1] = 58.5;
     m0[1][2] = t24;
     m0[1][3] = t15;
@@ -112,9 +150,11 @@ pub fn mass_matrix(
     m0[4][3] = t8;
     m0[4][4] = 6.249999999999999;
     cm[0][0] = 1.0;
+    cm[0][1] = 0.0;
     cm[0][2] = t26;
     cm[0][3] = t19;
     cm[0][4] = t9;
+    cm[1][0] = 0.0;
     cm[1][1] = 1.0;
     cm[1][2] = t27;
     cm[1][3] = t20;
@@ -137,7 +177,6 @@ pub fn mass_matrix(
 }
 
 /// Christoffel Coriolis matrix split by payload mass: H = H0 + m·CH, so Ṁ − 2H is skew.
-#[inline]
 pub fn coriolis_matrix(
     zeta: &[f64; DOF],
     zeta_dot: &[f64; DOF],
@@ -187,40 +226,59 @@ pub fn coriolis_matrix(
     let t29 = theta2_dot * t27;
     let t30 = s1 * -4.0 - (t8 * 5.0);
     let t31 = 5.0 * t21;
-    *h0 = [[0.0; DOF]; DOF];
-    *ch = [[0.0; DOF]; DOF];
+    h0[0][0] = 0.0;
+    h0[0][1] = 0.0;
     h0[0][2] = theta0_dot * (t14 - (c0 * 37.0)) + (theta1_dot * t14) - t15;
     h0[0][3] = t3 * t14 - t15;
     h0[0][4] = t5 * 3.75;
+    h0[1][0] = 0.0;
+    h0[1][1] = 0.0;
     h0[1][2] = theta0_dot * (t17 - (s0 * 37.0)) + (theta1_dot * t17) - t18;
     h0[1][3] = t3 * t17 - t18;
     h0[1][4] = 3.75 * t7;
+    h0[2][0] = 0.0;
+    h0[2][1] = 0.0;
     h0[2][2] = theta1_dot * t19 + t22;
     h0[2][3] = t22 + (t3 * t19);
     h0[2][4] = t4 * (t8 * -7.5 - t9);
+    h0[3][0] = 0.0;
+    h0[3][1] = 0.0;
     h0[3][2] = theta0_dot * (-t19) - (theta2_dot * t9);
     h0[3][3] = -7.5 * t10;
     h0[3][4] = 7.5 * t11;
+    h0[4][0] = 0.0;
+    h0[4][1] = 0.0;
     h0[4][2] = theta1_dot * t9 + (7.5 * t23);
     h0[4][3] = t3 * t9;
+    h0[4][4] = 0.0;
+    ch[0][0] = 0.0;
+    ch[0][1] = 0.0;
     ch[0][2] = theta1_dot * t25 + (theta0_dot * (t25 - (c0 * 2.0)) - t26);
     ch[0][3] = t3 * t25 - t26;
     ch[0][4] = t5 * 2.5;
+    ch[1][0] = 0.0;
+    ch[1][1] = 0.0;
     ch[1][2] = theta1_dot * t28 + (theta0_dot * (t28 - (s0 * 2.0)) - t29);
     ch[1][3] = t3 * t28 - t29;
     ch[1][4] = t7 * 2.5;
+    ch[2][0] = 0.0;
+    ch[2][1] = 0.0;
     ch[2][2] = theta1_dot * t30 + t31;
     ch[2][3] = t31 + (t3 * t30);
     ch[2][4] = t4 * (t8 * -5.0 - t12);
+    ch[3][0] = 0.0;
+    ch[3][1] = 0.0;
     ch[3][2] = theta0_dot * (-t30) - (theta2_dot * t12);
     ch[3][3] = t10 * -5.0;
     ch[3][4] = t11 * 5.0;
+    ch[4][0] = 0.0;
+    ch[4][1] = 0.0;
     ch[4][2] = theta1_dot * t12 + (5.0 * t23);
     ch[4][3] = t3 * t12;
+    ch[4][4] = 0.0;
 }
 
 /// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
-#[inline]
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],
     trig: &Trig,

@@ -28,7 +28,7 @@ enum Command {
         #[arg(
             long,
             value_delimiter = ',',
-            allow_negative_numbers = true,
+            allow_hyphen_values = true,
             required = true
         )]
         zeta: Vec<f64>,
@@ -36,7 +36,7 @@ enum Command {
         #[arg(
             long = "zeta-dot",
             value_delimiter = ',',
-            allow_negative_numbers = true,
+            allow_hyphen_values = true,
             required = true
         )]
         zeta_dot: Vec<f64>,

@@ -1,0 +1,184 @@
+//! `flexarm eval`: stable JSON keys and shapes, values equal to the library's, and clear
+//! errors with exit code 2 for bad arguments.
+
+use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
+use flexarm::GeneratedModel;
+use std::process::{Command, Output};
+
+const ZETA: &str = "0.3,-0.2,0.4,0.7,-0.5,0.01,-0.004,0.2,-0.03";
+const ZETA_DOT: &str = "0.1,0.05,-0.2,0.3,0.6,0.02,-0.01,0.4,0.1";
+
+fn flexarm(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(args)
+        .output()
+        .expect("run flexarm")
+}
+
+fn parse(s: &str) -> [f64; paper::DOF] {
+    let v: Vec<f64> = s.split(',').map(|x| x.parse().expect("number")).collect();
+    v.try_into().expect("nine values")
+}
+
+#[test]
+fn paper_model_json() {
+    let out = flexarm(&[
+        "eval",
+        "--model",
+        "shen2023",
+        "--zeta",
+        ZETA,
+        "--zeta-dot",
+        ZETA_DOT,
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let names: Vec<&str> = json["coordinates"]
+        .as_array()
+        .expect("coordinates")
+        .iter()
+        .map(|v| v.as_str().expect("name"))
+        .collect();
+    assert_eq!(
+        names,
+        ["x0", "y0", "theta0", "theta1", "theta2", "q11", "q12", "q21", "q22"]
+    );
+    let (zeta, zeta_dot) = (parse(ZETA), parse(ZETA_DOT));
+    let trig = Shen2023::trig(&zeta);
+    let (mut m0, mut cm, mut h0, mut ch) =
+        ([[0.0; 9]; 9], [[0.0; 9]; 9], [[0.0; 9]; 9], [[0.0; 9]; 9]);
+    Shen2023::mass_matrix(&zeta, &trig, &mut m0, &mut cm);
+    Shen2023::coriolis_matrix(&zeta, &zeta_dot, &trig, &mut h0, &mut ch);
+    let mut k = [[0.0; 9]; 9];
+    for (i, row) in k.iter_mut().enumerate() {
+        row[i] = Shen2023::STIFFNESS[i];
+    }
+    for (key, want) in [("M0", m0), ("Cm", cm), ("H0", h0), ("CH", ch), ("K", k)] {
+        let rows = json[key].as_array().unwrap_or_else(|| panic!("key {key}"));
+        assert_eq!(rows.len(), 9, "{key}");
+        for (i, row) in rows.iter().enumerate() {
+            let row = row.as_array().expect("row");
+            assert_eq!(row.len(), 9, "{key} row {i}");
+            for (j, v) in row.iter().enumerate() {
+                // serde_json prints the shortest round-trip form, so values are exact.
+                assert_eq!(v.as_f64().expect("number"), want[i][j], "{key}[{i}][{j}]");
+            }
+        }
+    }
+    assert!(k[7][7] > 0.0 && m0[0][0] > 0.0);
+}
+
+#[test]
+fn negative_values_are_accepted() {
+    let out = flexarm(&[
+        "eval",
+        "--model",
+        "rigid2",
+        "--zeta",
+        "-1,-2,-0.5,0.2,-3",
+        "--zeta-dot",
+        "0,0,0,0,-1",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+fn fails(args: &[&str], needle: &str) {
+    let out = flexarm(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(stderr.contains(needle), "expected {needle:?} in: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(out.stdout.is_empty(), "no JSON on error");
+}
+
+#[test]
+fn wrong_length_names_the_argument_and_coordinates() {
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "1,2,3",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        "--zeta: model shen2023 needs 9",
+    );
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            "1",
+        ],
+        "--zeta-dot",
+    );
+}
+
+#[test]
+fn unknown_model_lists_the_allowed_ones() {
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2024",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        "allowed: shen2023",
+    );
+}
+
+#[test]
+fn non_numbers_and_non_finite_values_are_rejected() {
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "a,b",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        "--zeta",
+    );
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "0,0,0,0,0,0,0,0,NaN",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        "must be finite",
+    );
+    fails(
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            "0,0,0,0,0,0,0,0,inf",
+        ],
+        "q22",
+    );
+}
