@@ -53,7 +53,7 @@ impl Options {
 }
 
 /// Workspace root (the parent of this crate's directory).
-fn workspace_root() -> PathBuf {
+pub fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .parent()
         .expect("xtask lives in the workspace")

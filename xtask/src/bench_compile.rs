@@ -1,0 +1,56 @@
+//! `bench-compile`: generation and release-compile time of the 19-coordinate stress model
+//! (four flexible links, three modes each), which the generator must keep under 10 s and
+//! 60 s on a 2-core machine.
+
+use flexarm_codegen::{generate, Model};
+use std::path::Path;
+use std::process::{Command, ExitCode};
+use std::time::Instant;
+
+const MODEL: &str = "codegen/benches/chain4x3.toml";
+
+/// Runs the measurement and prints the figures.
+pub fn run(root: &Path) -> ExitCode {
+    let model = match Model::from_file(&root.join(MODEL)) {
+        Ok(m) => m,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let start = Instant::now();
+    let (_, krate) = generate(&model, MODEL);
+    let generation = start.elapsed();
+    let dir = std::env::temp_dir().join(format!("flexarm-bench-compile-{}", std::process::id()));
+    let result = (|| -> std::io::Result<std::time::Duration> {
+        std::fs::create_dir_all(dir.join("src"))?;
+        // A workspace of its own, so the build does not attach to an enclosing one.
+        std::fs::write(dir.join("Cargo.toml"), format!("{}\n[workspace]\n", krate.cargo_toml))?;
+        std::fs::write(dir.join("src/lib.rs"), &krate.lib_rs)?;
+        std::fs::write(dir.join("src/dynamics.rs"), &krate.dynamics_rs)?;
+        let start = Instant::now();
+        let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+            .args(["build", "--release", "--quiet", "--manifest-path"])
+            .arg(dir.join("Cargo.toml"))
+            .env("CARGO_TARGET_DIR", dir.join("target"))
+            .status()?;
+        if !status.success() {
+            return Err(std::io::Error::other(format!("cargo build failed: {status}")));
+        }
+        Ok(start.elapsed())
+    })();
+    let _ = std::fs::remove_dir_all(&dir);
+    match result {
+        Ok(compile) => {
+            println!("{MODEL}: {} coordinates", model.dof());
+            println!("  generation: {:.1} ms (this build profile)", generation.as_secs_f64() * 1e3);
+            println!("  release compile of the generated crate: {:.1} s", compile.as_secs_f64());
+            println!("  generated lines: {}", krate.dynamics_rs.lines().count());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
