@@ -449,7 +449,10 @@ mod tests {
             name: "fixed".into(),
             description: String::new(),
             source: "fixed.toml".into(),
-            base: Base { kind: BaseKind::Fixed, joint_offset: 0.4 },
+            base: Base {
+                kind: BaseKind::Fixed,
+                joint_offset: 0.4,
+            },
             links,
         }
     }
@@ -462,7 +465,14 @@ mod tests {
 
     #[test]
     fn fixed_base_rigid_rod_with_payload() {
-        let link = Link { length: 1.5, density: 2.0, flexural_rigidity: 0.0, boundary: Boundary::Rigid, modes: 0, hub_mass: 3.0 };
+        let link = Link {
+            length: 1.5,
+            density: 2.0,
+            flexural_rigidity: 0.0,
+            boundary: Boundary::Rigid,
+            modes: 0,
+            hub_mass: 3.0,
+        };
         let d = Dynamics::derive(&fixed(vec![link]));
         assert_eq!(d.names, ["theta1"]);
         // The hub sits on the fixed joint; the rod turns about its end; the payload at l.
@@ -474,18 +484,30 @@ mod tests {
 
     #[test]
     fn fixed_base_cantilever_one_mode() {
-        let link =
-            Link { length: 2.0, density: 1.5, flexural_rigidity: 10.0, boundary: Boundary::ClampedFree, modes: 1, hub_mass: 0.0 };
+        let link = Link {
+            length: 2.0,
+            density: 1.5,
+            flexural_rigidity: 10.0,
+            boundary: Boundary::ClampedFree,
+            modes: 1,
+            hub_mass: 0.0,
+        };
         let d = Dynamics::derive(&fixed(vec![link]));
         let lm = &d.link_modes[0].modes[0];
         let (q, rho, l) = (0.2, 1.5, 2.0);
         let z = [0.7, q];
         let close = |a: f64, b: f64| (a - b).abs() < 1e-13 * b.abs().max(1.0);
-        assert!(close(value(&d, d.m0[0][0], &z), rho * (l * l * l / 3.0 + q * q * l)));
+        assert!(close(
+            value(&d, d.m0[0][0], &z),
+            rho * (l * l * l / 3.0 + q * q * l)
+        ));
         assert!(close(value(&d, d.m0[0][1], &z), rho * lm.first_moment));
         assert!(close(value(&d, d.m0[1][1], &z), rho * l));
         // Payload at the deflected tip (l, 2q) in the link frame.
-        assert!(close(value(&d, d.cm[0][0], &z), l * l + lm.tip * lm.tip * q * q));
+        assert!(close(
+            value(&d, d.cm[0][0], &z),
+            l * l + lm.tip * lm.tip * q * q
+        ));
         assert!(close(value(&d, d.cm[0][1], &z), l * lm.tip));
         assert!(close(value(&d, d.cm[1][1], &z), lm.tip * lm.tip));
         assert_eq!(d.stiffness, vec![0.0, 10.0 * lm.beta.powi(4) * l]);

@@ -25,7 +25,10 @@ pub fn run(root: &Path) -> ExitCode {
     let result = (|| -> std::io::Result<std::time::Duration> {
         std::fs::create_dir_all(dir.join("src"))?;
         // A workspace of its own, so the build does not attach to an enclosing one.
-        std::fs::write(dir.join("Cargo.toml"), format!("{}\n[workspace]\n", krate.cargo_toml))?;
+        std::fs::write(
+            dir.join("Cargo.toml"),
+            format!("{}\n[workspace]\n", krate.cargo_toml),
+        )?;
         std::fs::write(dir.join("src/lib.rs"), &krate.lib_rs)?;
         std::fs::write(dir.join("src/dynamics.rs"), &krate.dynamics_rs)?;
         let start = Instant::now();
@@ -35,7 +38,9 @@ pub fn run(root: &Path) -> ExitCode {
             .env("CARGO_TARGET_DIR", dir.join("target"))
             .status()?;
         if !status.success() {
-            return Err(std::io::Error::other(format!("cargo build failed: {status}")));
+            return Err(std::io::Error::other(format!(
+                "cargo build failed: {status}"
+            )));
         }
         Ok(start.elapsed())
     })();
@@ -43,8 +48,14 @@ pub fn run(root: &Path) -> ExitCode {
     match result {
         Ok(compile) => {
             println!("{MODEL}: {} coordinates", model.dof());
-            println!("  generation: {:.1} ms (this build profile)", generation.as_secs_f64() * 1e3);
-            println!("  release compile of the generated crate: {:.1} s", compile.as_secs_f64());
+            println!(
+                "  generation: {:.1} ms (this build profile)",
+                generation.as_secs_f64() * 1e3
+            );
+            println!(
+                "  release compile of the generated crate: {:.1} s",
+                compile.as_secs_f64()
+            );
             println!("  generated lines: {}", krate.dynamics_rs.lines().count());
             ExitCode::SUCCESS
         }

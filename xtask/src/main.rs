@@ -20,7 +20,9 @@ fn main() -> ExitCode {
                 ExitCode::from(2)
             }
         },
-        Some("bench-compile") if args.len() == 1 => bench_compile::run(&regenerate::workspace_root()),
+        Some("bench-compile") if args.len() == 1 => {
+            bench_compile::run(&regenerate::workspace_root())
+        }
         Some(other) => {
             eprintln!("error: unknown task {other:?}\n{USAGE}");
             ExitCode::from(2)
