@@ -49,6 +49,10 @@ pub struct Matrices {
     pub h0: Vec<Vec<ExprId>>,
     /// Payload regressor of the Coriolis matrix.
     pub ch: Vec<Vec<ExprId>>,
+    /// Coriolis and centrifugal forces H0·ζ̇.
+    pub c0: Vec<ExprId>,
+    /// Their payload regressor CH·ζ̇.
+    pub cc: Vec<ExprId>,
 }
 
 /// Symbolic dynamics of one model.
@@ -75,6 +79,10 @@ pub struct Dynamics {
     pub h0: Vec<Vec<ExprId>>,
     /// Christoffel Coriolis matrix of Cm: H = H0 + m·CH.
     pub ch: Vec<Vec<ExprId>>,
+    /// Coriolis and centrifugal forces H0·ζ̇ (what the plant needs, cheaper than H0).
+    pub c0: Vec<ExprId>,
+    /// CH·ζ̇.
+    pub cc: Vec<ExprId>,
     /// Diagonal of K.
     pub stiffness: Vec<f64>,
     /// Modes of each link.
@@ -235,6 +243,8 @@ impl Dynamics {
         let dcm = partials(&mut s, &cm);
         let h0 = christoffel(&mut s, &dm0, &zeta_dot);
         let ch = christoffel(&mut s, &dcm, &zeta_dot);
+        let c0 = forces(&mut s, &h0, &zeta_dot);
+        let cc = forces(&mut s, &ch, &zeta_dot);
 
         let mut stiffness = vec![0.0; n];
         for (i, lm) in link_modes.iter().enumerate() {
@@ -254,7 +264,19 @@ impl Dynamics {
             dcm: dcm.iter().map(|m| mat(&mut s, m)).collect(),
             h0: mat(&mut s, &h0),
             ch: mat(&mut s, &ch),
+            c0: vec![],
+            cc: vec![],
         };
+        // The forces are quadratic in ζ̇: nest by the rates first.
+        let rates: Vec<SymId> = zeta_dot
+            .iter()
+            .map(|&z| s.as_symbol(z).expect("symbol"))
+            .collect();
+        s.set_horner_preferred(&rates);
+        let mut nested = nested;
+        nested.c0 = c0.iter().map(|&e| s.horner(e)).collect();
+        nested.cc = cc.iter().map(|&e| s.horner(e)).collect();
+        s.set_horner_preferred(&[]);
         Dynamics {
             store: s,
             names,
@@ -267,6 +289,8 @@ impl Dynamics {
             dcm,
             h0,
             ch,
+            c0,
+            cc,
             stiffness,
             link_modes,
             nested,
@@ -414,6 +438,21 @@ fn relative_angle(s: &mut ExprStore, a: &[ExprId], b: &[ExprId]) -> ExprId {
     let mut ops: Vec<(ExprId, f64)> = b.iter().map(|&x| (x, 1.0)).collect();
     ops.extend(a.iter().map(|&x| (x, -1.0)));
     s.linear(&ops)
+}
+
+/// `cᵢ = Σⱼ Hᵢⱼ ζ̇ⱼ`, expanded to a polynomial in ζ̇ (quadratic).
+fn forces(s: &mut ExprStore, h: &[Vec<ExprId>], zeta_dot: &[ExprId]) -> Vec<ExprId> {
+    h.iter()
+        .map(|row| {
+            let ops: Vec<(ExprId, f64)> = row
+                .iter()
+                .zip(zeta_dot)
+                .map(|(&hij, &v)| (s.mul2(hij, v), 1.0))
+                .collect();
+            let sum = s.linear(&ops);
+            s.expand(sum)
+        })
+        .collect()
 }
 
 /// `Hᵢⱼ = Σₖ ½(∂ₖMᵢⱼ + ∂ⱼMᵢₖ − ∂ᵢMⱼₖ) ζ̇ₖ`.

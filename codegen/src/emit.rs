@@ -27,6 +27,7 @@ struct Output<'a> {
 }
 
 enum Entries<'a> {
+    Vector(&'a [ExprId]),
     Matrix(&'a [Vec<ExprId>]),
     Partials(&'a [Vec<Vec<ExprId>>]),
 }
@@ -43,6 +44,14 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         ("Cm", count(dynamics, &angles, &dynamics.nested.cm)),
         ("H0", count(dynamics, &angles, &dynamics.nested.h0)),
         ("CH", count(dynamics, &angles, &dynamics.nested.ch)),
+        (
+            "c0",
+            count(dynamics, &angles, std::slice::from_ref(&dynamics.nested.c0)),
+        ),
+        (
+            "cc",
+            count(dynamics, &angles, std::slice::from_ref(&dynamics.nested.cc)),
+        ),
     ];
     let n = lit(dynamics.dof());
     let na = lit(angles.len());
@@ -131,6 +140,14 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
             },
         ],
     );
+    let forces = emit_function(
+        dynamics,
+        &angles,
+        quote!(coriolis_forces),
+        " Coriolis and centrifugal forces split by payload mass: H·ζ̇ = h0v + m·chv, without forming H.",
+        true,
+        &[Output { name: "h0v", entries: Entries::Vector(&dynamics.nested.c0) }, Output { name: "chv", entries: Entries::Vector(&dynamics.nested.cc) }],
+    );
     let partials = emit_function(
         dynamics,
         &angles,
@@ -182,6 +199,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
 
         #mass
         #coriolis
+        #forces
         #partials
         #modal
         #params
@@ -344,6 +362,11 @@ fn emit_function(
     let mut pending: Vec<(&'static str, Vec<usize>, ExprId)> = Vec::new();
     for out in outputs {
         match out.entries {
+            Entries::Vector(v) => {
+                for (i, &e) in v.iter().enumerate() {
+                    pending.push((out.name, vec![i], e));
+                }
+            }
             Entries::Matrix(m) => {
                 // Every entry is written once, zeros included: no clearing pass.
                 for (i, row) in m.iter().enumerate() {
@@ -455,6 +478,7 @@ fn emit_function(
     let args = outputs.iter().map(|o| {
         let ident = format_ident!("{}", o.name);
         match o.entries {
+            Entries::Vector(_) => quote!(#ident: &mut [f64; DOF]),
             Entries::Matrix(_) => quote!(#ident: &mut [[f64; DOF]; DOF]),
             Entries::Partials(_) => quote!(#ident: &mut [[[f64; DOF]; DOF]; DOF]),
         }

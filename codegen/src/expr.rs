@@ -90,7 +90,8 @@ pub struct ExprStore {
     memo: HashMap<Node, ExprId>,
     symbols: Vec<String>,
     diff_memo: HashMap<(ExprId, SymId), ExprId>,
-    horner_memo: HashMap<ExprId, ExprId>,
+    horner_memo: HashMap<(ExprId, u128), ExprId>,
+    horner_preferred: u128,
 }
 
 impl ExprStore {
@@ -473,7 +474,7 @@ impl ExprStore {
     /// most terms is pulled out, `f·Q + R`, recursively, with `Q` sign-normalised so that equal
     /// quotients in different entries are one node. Value-preserving; fewer multiplications.
     pub fn horner(&mut self, e: ExprId) -> ExprId {
-        if let Some(&h) = self.horner_memo.get(&e) {
+        if let Some(&h) = self.horner_memo.get(&(e, self.horner_preferred)) {
             return h;
         }
         let h = match self.node(e).clone() {
@@ -487,8 +488,13 @@ impl ExprStore {
                 self.horner_sum(k.get(), &terms)
             }
         };
-        self.horner_memo.insert(e, h);
+        self.horner_memo.insert((e, self.horner_preferred), h);
         h
+    }
+
+    /// Symbols that [`ExprStore::horner`] factors out before anything else (then trig factors).
+    pub fn set_horner_preferred(&mut self, symbols: &[SymId]) {
+        self.horner_preferred = symbols.iter().fold(0, |m, &s| m | sym_bit(s));
     }
 
     fn horner_sum(&mut self, constant: f64, terms: &[(ExprId, f64)]) -> ExprId {
@@ -519,10 +525,14 @@ impl ExprStore {
         }
         // Trigonometric factors first: their quotients are linear forms in the modal
         // coordinates that recur, scaled, across entries.
-        let is_trig = |s: &Self, b: ExprId| matches!(s.node(b), Node::Sin(_) | Node::Cos(_));
+        let rank = |s: &Self, b: ExprId| match s.node(b) {
+            Node::Sym(x) if s.horner_preferred & sym_bit(*x) != 0 => 2,
+            Node::Sin(_) | Node::Cos(_) => 1,
+            _ => 0,
+        };
         let best = counts.iter().filter(|&(_, &c)| c >= 2).max_by(|a, b| {
-            (is_trig(self, *a.0), a.1)
-                .cmp(&(is_trig(self, *b.0), b.1))
+            (rank(self, *a.0), a.1)
+                .cmp(&(rank(self, *b.0), b.1))
                 .then(b.0.cmp(a.0))
         });
         let Some((&base, _)) = best else {

@@ -74,3 +74,13 @@ fn coriolis_matrix_given_trig(b: divan::Bencher) {
         black_box((&h0, &ch));
     });
 }
+
+#[divan::bench(sample_count = 200, sample_size = 2000)]
+fn coriolis_forces_given_trig(b: divan::Bencher) {
+    let (mut h0v, mut chv) = ([0.0; paper::DOF], [0.0; paper::DOF]);
+    let trig = paper::Trig::new(&ZETA);
+    b.bench_local(|| {
+        paper::coriolis_forces(black_box(&ZETA), black_box(&ZETA_DOT), black_box(&trig), &mut h0v, &mut chv);
+        black_box((&h0v, &chv));
+    });
+}

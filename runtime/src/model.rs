@@ -33,6 +33,14 @@ pub trait GeneratedModel<const N: usize> {
         h0: &mut [[f64; N]; N],
         ch: &mut [[f64; N]; N],
     );
+    /// `H0·ζ̇`, `CH·ζ̇`: the Coriolis and centrifugal forces without forming H.
+    fn coriolis_forces(
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+        trig: &Self::Trig,
+        h0v: &mut [f64; N],
+        chv: &mut [f64; N],
+    );
     /// `∂M0/∂ζk`, `∂Cm/∂ζk` indexed `[k][i][j]`.
     fn mass_matrix_partials(
         zeta: &[f64; N],
@@ -81,6 +89,16 @@ macro_rules! generated_model {
                 ch: &mut [[f64; $krate::DOF]; $krate::DOF],
             ) {
                 $krate::coriolis_matrix(zeta, zeta_dot, trig, h0, ch)
+            }
+            #[inline]
+            fn coriolis_forces(
+                zeta: &[f64; $krate::DOF],
+                zeta_dot: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                h0v: &mut [f64; $krate::DOF],
+                chv: &mut [f64; $krate::DOF],
+            ) {
+                $krate::coriolis_forces(zeta, zeta_dot, trig, h0v, chv)
             }
             #[inline]
             fn mass_matrix_partials(

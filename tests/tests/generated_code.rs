@@ -44,6 +44,28 @@ fn check<M: GeneratedModel<N>, const N: usize>() {
         compare("Cm", &cm, &d.cm);
         compare("H0", &h0, &d.h0);
         compare("CH", &ch, &d.ch);
+        let (mut h0v, mut chv) = ([0.0; N], [0.0; N]);
+        M::coriolis_forces(&zeta, &zeta_dot, &trig, &mut h0v, &mut chv);
+        for (what, got, exprs, mat) in [("H0·ζ̇", &h0v, &d.c0, &h0), ("CH·ζ̇", &chv, &d.cc, &ch)]
+        {
+            let scale = got.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+            for i in 0..N {
+                let want = d.store.eval(exprs[i], &values);
+                let product: f64 = (0..N).map(|j| mat[i][j] * zeta_dot[j]).sum();
+                assert!(
+                    (got[i] - want).abs() < 1e-12 * scale,
+                    "{} {what}[{i}]: {} vs symbolic {want}",
+                    M::NAME,
+                    got[i]
+                );
+                assert!(
+                    (got[i] - product).abs() < 1e-12 * scale,
+                    "{} {what}[{i}]: {} vs matrix product {product}",
+                    M::NAME,
+                    got[i]
+                );
+            }
+        }
         for k in 0..N {
             compare("dM0", &dm0[k], &d.dm0[k]);
             compare("dCm", &dcm[k], &d.dcm[k]);

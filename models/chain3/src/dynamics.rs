@@ -1482,6 +1482,463 @@ pub fn coriolis_matrix(
     ch[11][11] = 0.0;
 }
 
+/// Coriolis and centrifugal forces split by payload mass: H·ζ̇ = h0v + m·chv, without forming H.
+pub fn coriolis_forces(
+    zeta: &[f64; DOF],
+    zeta_dot: &[f64; DOF],
+    trig: &Trig,
+    h0v: &mut [f64; DOF],
+    chv: &mut [f64; DOF],
+) {
+    let q21 = zeta[8];
+    let theta2_dot = zeta_dot[4];
+    let theta1_dot = zeta_dot[3];
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let q11 = zeta[6];
+    let q12 = zeta[7];
+    let t0 = q11 - q12;
+    let t1 = c2 * t0;
+    let t2 = q21 * 2.4;
+    let t3 = s2 * 3.2411387381655823 - t2 - (t1 * 4.321518317554109);
+    let q11_dot = zeta_dot[6];
+    let q12_dot = zeta_dot[7];
+    let t4 = q11_dot - q12_dot;
+    let t5 = s2 * t4 * 8.643036635108219;
+    let theta0_dot = zeta_dot[2];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t6 = c2 * s1 + (s2 * c1);
+    let t7 = q21 * 4.8;
+    let t8 = s2 * 6.482277476331165 - t7 - (t1 * 8.643036635108219);
+    let theta3_dot = zeta_dot[5];
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let t9 = c1 * s0 + (s1 * c0);
+    let t10 = c1 * c0 - (s1 * s0);
+    let t11 = c2 * t9 + (s2 * t10);
+    let t12 = c2 * t10 - (s2 * t9);
+    let s3 = trig.sin[3];
+    let c3 = trig.cos[3];
+    let t13 = t12 * c3 - (t11 * s3);
+    let q31_dot = zeta_dot[9];
+    let q32_dot = zeta_dot[10];
+    let q33_dot = zeta_dot[11];
+    let t14 = q31_dot * 2.348975268118877 + (q32_dot * 1.3018076853321572)
+        + (q33_dot * 0.7632758905983177);
+    let t15 = t13 * t14;
+    let t16 = t11 * c3 + (t12 * s3);
+    let q31 = zeta[9];
+    let q32 = zeta[10];
+    let q33 = zeta[11];
+    let t17 = q31 * 1.1744876340594386 + (q32 * 0.6509038426660786)
+        + (q33 * 0.38163794529915884);
+    let t18 = t13 * 0.75 - (t16 * t17);
+    let q21_dot = zeta_dot[8];
+    let t19 = 2.348975268118877 * q31 + (1.3018076853321572 * q32)
+        + (0.7632758905983177 * q33);
+    let t20 = t13 * 1.5 - (t16 * t19);
+    let t21 = theta3_dot * t20;
+    let t22 = q21 * t11;
+    let t23 = t18 + (t12 * 4.08) - (t22 * 2.1607591587770547);
+    let t24 = 4.321518317554109 * (t12 * q21_dot);
+    let t25 = q11_dot * 25.44692580435663 - (q12_dot * 14.494576944003526);
+    let t26 = t20 + (t12 * 8.16) - (4.321518317554109 * t22);
+    let t27 = q11 * 12.723462902178314 - (q12 * 7.247288472001763);
+    let t28 = t23 + (t10 * 10.274999999999999) - (t9 * t27);
+    let t29 = theta2_dot * t26 + (t21 + (t15 + (t24 + (t10 * t25))));
+    let t30 = q11 * 25.446925804356628 - (q12 * 14.494576944003526);
+    let t31 = t14 * t16;
+    let t32 = t13 * t17 + (t16 * 0.75);
+    let t33 = t13 * t19 + (t16 * 1.5);
+    let t34 = theta3_dot * t33;
+    let t35 = q21 * t12;
+    let t36 = t32 + (t11 * 4.08) + (2.1607591587770547 * t35);
+    let t37 = 4.321518317554109 * (t11 * q21_dot);
+    let t38 = t33 + (t11 * 8.16) + (4.321518317554109 * t35);
+    let t39 = t10 * t27 + (t36 + (t9 * 10.274999999999999));
+    let t40 = theta2_dot * t38 + (t34 + (t31 + (t37 + (t9 * t25))));
+    let t41 = q33 * 3.0;
+    let t42 = t41 - (s3 * 0.9159310687179811);
+    let t43 = q33_dot * t42;
+    let t44 = q32 * 3.0;
+    let t45 = t44 - (s3 * 1.5621692223985886);
+    let t46 = q32_dot * t45;
+    let t47 = q31 * 3.0;
+    let t48 = t47 - (s3 * 2.8187703217426523);
+    let t49 = q31_dot * t48;
+    let t50 = t49 + (t46 + (t43 + (t7 * q21_dot)));
+    let t51 = c3
+        * (q31 * 1.4093851608713261 + (q32 * 0.7810846111992943)
+            + (q33 * 0.45796553435899057)) + (s3 * 0.8999999999999999);
+    let t52 = c3
+        * (q31 * 2.8187703217426523 + (q32 * 1.5621692223985886)
+            + (q33 * 0.9159310687179811)) + (s3 * 1.7999999999999998);
+    let t53 = theta2_dot * t52;
+    let t54 = q21 * t0;
+    let t55 = c2 * c3 - (s2 * s3);
+    let t56 = t55
+        * (q12 * 1.5 - (q11 * 1.5) + (q31 * 1.7617314510891577)
+            + (q32 * 0.9763557639991178) + (q33 * 0.5724569179487382));
+    let t57 = s2 * c3 + (c2 * s3);
+    let t58 = t57 * (1.125 + (q11 * t19 - (q12 * t19)));
+    let t59 = t58
+        + (t56
+            + (s2 * (6.119999999999999 + (4.321518317554109 * t54))
+                + (c2 * (q12 * 8.16 - (q11 * 8.16) + (q21 * 3.2411387381655823)))));
+    let t60 = theta3_dot * t52;
+    let t61 = q21 * c2;
+    let t62 = q31 * 4.697950536237754 + (q32 * 2.6036153706643144)
+        + (q33 * 1.5265517811966354);
+    let t63 = t55 * t62;
+    let t64 = 3.0 * t57;
+    let t65 = t63 + (s2 * 16.32 + t64 + (8.643036635108219 * t61));
+    let t66 = q12_dot * t65;
+    let t67 = q11_dot * t65;
+    let t68 = c2 * c1 - (s2 * s1);
+    let t69 = t6 * c3 + (s3 * t68);
+    let t70 = q21 * t68;
+    let t71 = c3 * t68 - (t6 * s3);
+    let t72 = t71
+        * (q31 * 0.9395901072475509 + (q32 * 0.5207230741328629)
+            + (q33 * 0.3053103562393271));
+    let t73 = t6 * 3.264;
+    let t74 = t69 * 0.6000000000000001;
+    let t75 = 1.7286073270216438 * t70;
+    let t76 = t72 + (t59 + t73 + t74 + t75);
+    let t77 = t55
+        * (q12 * 3.0 - (q11 * 3.0) + (q31 * 3.5234629021783155)
+            + (q32 * 1.9527115279982357) + (q33 * 1.1449138358974764));
+    let t78 = t57 * (2.25 + (q11 * t62 - (q12 * t62)));
+    let t79 = t78
+        + (t77
+            + (s2 * (12.239999999999998 + (8.643036635108219 * t54))
+                + (c2 * (q12 * 16.32 - (q11 * 16.32) + (q21 * 6.482277476331165)))));
+    let t80 = theta1_dot * t79;
+    let t81 = 3.0 * (q33_dot * q33 + (q31_dot * q31 + (q32_dot * q32)));
+    let t82 = t58 + (t51 + t56);
+    let t83 = t63 + t64;
+    let t84 = q12_dot * t83;
+    let t85 = q11_dot * t83;
+    let t86 = t72 + (t74 + t82);
+    let t87 = t78 + (t52 + t77);
+    let t88 = theta1_dot * t87;
+    let t89 = t19 * t55 + (1.5 * t57);
+    let t90 = t57
+        * (q31_dot * 4.697950536237754 + (q32_dot * 2.6036153706643144)
+            + (q33_dot * 1.5265517811966354));
+    let t91 = theta3_dot * (theta3_dot * t89 + t90);
+    let t92 = t89 + (s2 * 8.16) + (4.321518317554109 * t61);
+    let t93 = theta3_dot * t83;
+    let t94 = 8.643036635108219 * (s2 * q21_dot);
+    let t95 = theta2_dot * (t93 + (t90 + (theta2_dot * t92 + t94)));
+    let x0_dot = zeta_dot[0];
+    let t96 = t10 * x0_dot;
+    let y0_dot = zeta_dot[1];
+    let t97 = t9 * y0_dot;
+    let t98 = t92 + (q11 * 22.9) - (q12 * 18.4);
+    let t99 = theta2_dot * t65;
+    let t100 = t94 + (t96 * 1.7763568394002505e-15 + (t97 * 1.7763568394002505e-15));
+    let t101 = t65 + (q11 * 45.8) - (q12 * 36.8);
+    let t102 = t101 + (s1 * 1.7763568394002505e-15);
+    let t103 = t92 + (q11 * 18.4) - (q12 * 22.9);
+    let t104 = t65 + (q11 * 36.8) - (q12 * 45.8);
+    let t105 = t104 + (s1 * 8.881784197001252e-16);
+    let t106 = theta3_dot * theta3_dot;
+    let t107 = q31 * 1.5;
+    let t108 = s3 * 1.4093851608713261 - t107;
+    let t109 = theta3_dot * t47;
+    let t110 = t0 * t55;
+    let t111 = t108 + (1.7617314510891577 * t57) - (2.348975268118877 * t110);
+    let t112 = t4 * t57;
+    let t113 = theta2_dot * (-t48);
+    let t114 = 4.697950536237754 * t112;
+    let t115 = t57 * 3.5234629021783155 - t48 - (4.697950536237754 * t110);
+    let t116 = q32 * 1.5;
+    let t117 = s3 * 0.7810846111992943 - t116;
+    let t118 = theta3_dot * t44;
+    let t119 = t117 + (0.9763557639991178 * t57) - (1.3018076853321572 * t110);
+    let t120 = theta2_dot * (-t45);
+    let t121 = 2.6036153706643144 * t112 - t118;
+    let t122 = t57 * 1.9527115279982357 - t45 - (2.6036153706643144 * t110);
+    let t123 = q33 * 1.5;
+    let t124 = s3 * 0.45796553435899057 - t123;
+    let t125 = theta3_dot * t41;
+    let t126 = t124 + (0.5724569179487382 * t57) - (0.7632758905983177 * t110);
+    let t127 = theta2_dot * (-t42);
+    let t128 = 1.5265517811966354 * t112 - t125;
+    let t129 = t57 * 1.1449138358974764 - t42 - (1.5265517811966354 * t110);
+    let t130 = q33_dot + (q31_dot - q32_dot);
+    let t131 = t13 * t130;
+    let t132 = q33 + (q31 - q32);
+    let t133 = t16 * t132;
+    let t134 = t13 - (t133 * 2.0);
+    let t135 = t131 * 4.0;
+    let t136 = t13 * 2.0;
+    let t137 = t136 - (t133 * 4.0);
+    let t138 = theta3_dot * t137;
+    let t139 = t134 + (t12 * 1.2);
+    let t140 = t137 + (2.4 * t12);
+    let t141 = t0 * t9;
+    let t142 = t139 + (t10 * 1.5) - (2.0 * t141);
+    let t143 = theta2_dot * t140 + (t138 + (4.0 * (t131 + (t4 * t10))));
+    let t144 = t16 * t130;
+    let t145 = t16 + (t132 * t136);
+    let t146 = 4.0 * t144;
+    let t147 = t16 * 2.0 + (4.0 * (t13 * t132));
+    let t148 = theta3_dot * t147;
+    let t149 = t145 + (t11 * 1.2);
+    let t150 = t147 + (2.4 * t11);
+    let t151 = t0 * t10;
+    let t152 = t149 + (t9 * 1.5) + (2.0 * t151);
+    let t153 = theta2_dot * t150 + (t148 + (4.0 * (t144 + (t4 * t9))));
+    let t154 = q31 * 8.0 - (q32 * 8.0) + (q33 * 8.0);
+    let t155 = t57 * 6.0;
+    let t156 = 4.8 * s3;
+    let t157 = t110 * 8.0;
+    let t158 = t154 - (t69 * 3.2) - t155 - t156 + t157;
+    let t159 = q33_dot * t158;
+    let t160 = q32_dot * (-t158);
+    let t161 = q31_dot * t158;
+    let t162 = t55 * t132;
+    let t163 = q11 * 8.0;
+    let t164 = q12 * 8.0;
+    let t165 = t163 - t164;
+    let t166 = s2 * 4.8;
+    let t167 = t57 * 4.0;
+    let t168 = 8.0 * t162;
+    let t169 = t165 - (s1 * 3.2) + t166 + t167 + t168;
+    let t170 = q11_dot * t169 + (t161 + (t159 + t160) - (q12_dot * t169));
+    let t171 = t0 * c1;
+    let t172 = t71 * t132;
+    let t173 = t6 * 0.96;
+    let t174 = t69 * 0.8;
+    let t175 = t172 * 1.6;
+    let t176 = s1 * 1.2000000000000002 + t173 + t174 + (t171 * 1.6) + t175;
+    let t177 = t6 * 1.92;
+    let t178 = t69 * 1.6;
+    let t179 = 3.2 * t172;
+    let t180 = t55 * (t41 + (t47 + (q12 * 2.0 - (q11 * 2.0)) - t44));
+    let t181 = t57 * (1.5 + (4.0 * (q11 * t132) - (4.0 * (q12 * t132))));
+    let t182 = c3 * t132;
+    let t183 = s3 * 1.2;
+    let t184 = 2.4 * t182;
+    let t185 = t181 + (t180 + (t175 + (t174 + t183))) + t184;
+    let t186 = q12 * 4.0;
+    let t187 = q11 * 4.0;
+    let t188 = t55 * (t186 - t187 + (q31 * 6.0) - (q32 * 6.0) + (q33 * 6.0));
+    let t189 = t57 * (3.0 + (t132 * t163 - (t132 * t164)));
+    let t190 = 2.4 * s3;
+    let t191 = 4.8 * t182;
+    let t192 = t189 + (t188 + (t179 + (t178 + t190))) + t191;
+    let t193 = s2 * 1.7999999999999998;
+    let t194 = t1 * 2.4;
+    let t195 = t181 + (t180 + (t175 + (t174 + (t173 + t193) - t194)));
+    let t196 = s2 * 3.5999999999999996;
+    let t197 = t1 * 4.8;
+    let t198 = t189 + (t188 + (t179 + (t178 + (t177 + t196) - t197)));
+    let t199 = t157 + (t154 - t155 - t156);
+    let t200 = q33_dot * t199;
+    let t201 = -t199;
+    let t202 = q32_dot * t201;
+    let t203 = q31_dot * t199;
+    let t204 = t168 + (t167 + (t165 + t166));
+    let t205 = q11_dot * t204 + (t203 + (t200 + t202) - (q12_dot * t204));
+    let t206 = t181 + (t180 + (t193 - t194));
+    let t207 = t189 + (t188 + (t196 - t197));
+    let t208 = theta1_dot * t207;
+    let t209 = t184 + (t181 + (t180 + t183));
+    let t210 = t191 + (t189 + (t188 + t190));
+    let t211 = theta1_dot * t210;
+    let t212 = t154 - t156;
+    let t213 = -t212;
+    let t214 = q31_dot * t212 + (q33_dot * t212 + (q32_dot * t213));
+    let t215 = t183 + t184;
+    let t216 = t190 + t191;
+    let t217 = theta2_dot * t216;
+    let t218 = theta3_dot * t216;
+    let t219 = t168 + (t166 + t167);
+    let t220 = q12_dot * t219;
+    let t221 = q11_dot * t219;
+    let t222 = 8.0 * (q31_dot * t132 + (q32_dot * (-t132) + (q33_dot * t132)));
+    let t223 = t167 + t168;
+    let t224 = q12_dot * t223;
+    let t225 = q11_dot * t223;
+    let t226 = t57 * 2.0 + (4.0 * t162);
+    let t227 = 8.0 * (t57 * t130);
+    let t228 = t226 + (s2 * 2.4);
+    let t229 = theta3_dot * t223;
+    let t230 = t187 + t228 - t186;
+    let t231 = theta2_dot * t219;
+    let t232 = (-(theta3_dot * (theta3_dot * t226 + t227)))
+        - (theta2_dot * (t229 + (t227 + (theta2_dot * t228))))
+        - (theta1_dot * (t231 + (t229 + (t227 + (theta1_dot * t230)))))
+        - (theta0_dot
+            * (theta1_dot * t204
+                + (t231 + (t229 + (t227 - (theta0_dot * (s1 * 1.6 - t230)))))));
+    let t233 = t106 * t132;
+    let t234 = t190 + (q32 * 4.0 - (q31 * 4.0) - (q33 * 4.0));
+    let t235 = theta3_dot * t132;
+    let t236 = theta2_dot * (theta2_dot * t234 + (8.0 * (-t235)));
+    let t237 = t64 + t234 - (t110 * 4.0);
+    let t238 = theta2_dot * t213;
+    let t239 = 8.0 * (t112 - t235);
+    let t240 = theta1_dot * (t238 + (theta1_dot * t237 + t239));
+    let t241 = theta0_dot
+        * (theta1_dot * t201 + (t238 + (t239 + (theta0_dot * (t178 + t237)))));
+    let t242 = t241 + (t240 + (t236 + (4.0 * (-t233))));
+    let t243 = -t129;
+    let t244 = q33_dot * (t243 - (t69 * 0.6106207124786542));
+    let t245 = -t122;
+    let t246 = q32_dot * (t245 - (t69 * 1.0414461482657258));
+    let t247 = -t115;
+    let t248 = q31_dot * (t247 - (t69 * 1.8791802144951018));
+    let t249 = -t8;
+    let t250 = q21_dot * (t249 - (t6 * 3.4572146540432875));
+    let t251 = t71
+        * (q31 * 1.8791802144951018 + (q32 * 1.0414461482657258)
+            + (q33 * 0.6106207124786542));
+    let t252 = t69 * 1.2000000000000002;
+    let t253 = theta3_dot * (t251 + (t87 + t252));
+    let t254 = q12_dot * (t104 - (s1 * 11.59566155520282));
+    let t255 = t72
+        + (c1 * (q11 * 10.178770321742652 - (q12 * 5.79783077760141))
+            + (t75 + (t74 + (t73 + (s1 * 8.22)))));
+    let t256 = t6 * 6.528;
+    let t257 = t70 * 3.4572146540432875;
+    let t258 = t253 - t250 - t244 - t246 - t248;
+    let t259 = t251 + (t257 + (t252 + (t79 + t256)));
+    let t260 = 1.7763568394002505e-15 * (q11_dot * (t96 + t97));
+    let t261 = q21_dot * t249;
+    let t262 = q33_dot * t243;
+    let t263 = q32_dot * t245;
+    let t264 = q31_dot * t247;
+    h0v[0] = (-(theta3_dot * (t15 + (theta3_dot * t18))))
+        - (theta2_dot * (theta2_dot * t23 + (t21 + (t15 + t24))))
+        - (theta1_dot * (theta1_dot * t28 + t29))
+        - (theta0_dot
+            * (theta0_dot * (t28 + (c0 * 8.879999999999999))
+                + (t29
+                    + (theta1_dot * (t26 + (t10 * 20.549999999999997) - (t9 * t30))))));
+    h0v[1] = (-(theta3_dot * (t31 + (theta3_dot * t32))))
+        - (theta2_dot * (theta2_dot * t36 + (t34 + (t31 + t37))))
+        - (theta1_dot * (theta1_dot * t39 + t40))
+        - (theta0_dot
+            * (theta0_dot * (t39 + (s0 * 8.879999999999999))
+                + (t40
+                    + (theta1_dot * (t10 * t30 + (t38 + (t9 * 20.549999999999997)))))));
+    h0v[2] = theta0_dot
+        * (q11_dot * (t101 - (s1 * 20.357540643485304))
+            + (t248 + (t246 + (t244 + t250)) - t253 - t254))
+        + (theta3_dot * (t248 + (t244 + t246) - (theta3_dot * t86)) + t260)
+        - (theta1_dot
+            * (theta0_dot
+                * (t251
+                    + (c1 * (q11 * 20.357540643485304 - (q12 * 11.59566155520282))
+                        + (t252 + (s1 * 16.44 + t256) + t257)))
+                + (theta1_dot * t255
+                    + (t254 + t258 - (q11_dot * (t101 - (s1 * 20.357540643485308)))))))
+        - (theta2_dot
+            * (theta0_dot * t259 + (theta1_dot * t259 + (t258 + (theta2_dot * t76)))));
+    h0v[3] = theta0_dot
+        * (q11_dot * t102
+            + (t264 + (t263 + (t262 + (t261 + (theta0_dot * t255)))) - (q12_dot * t105)))
+        + (t260
+            + (theta1_dot
+                * (q11_dot * t101 + (t264 + (t263 + (t261 + t262)) - (q12_dot * t104)))))
+        - (theta3_dot
+            * (theta0_dot * t87 + (t88 + (theta3_dot * t82 - t262 - t263 - t264))))
+        - (theta2_dot
+            * (theta0_dot * t79
+                + (t80
+                    + (theta2_dot * t59
+                        + (theta3_dot * t87 - t261 - t262 - t263 - t264)))));
+    h0v[4] = theta0_dot * (t67 + (t80 + (t50 + (theta0_dot * t76)) - t60 - t66))
+        + (theta1_dot * (t67 + (t50 + (theta1_dot * t59) - t60 - t66))
+            + (theta2_dot * t50
+                - (theta3_dot * (t53 + (theta3_dot * t51 - t43 - t46 - t49)))));
+    h0v[5] = theta0_dot * (t85 + (t53 + (t88 + (t81 + (theta0_dot * t86))) - t84))
+        + (theta1_dot * (t85 + (t53 + (t81 + (theta1_dot * t82)) - t84))
+            + (theta2_dot * (theta2_dot * t51 + t81) + (theta3_dot * t81)));
+    h0v[6] = (-t91) - t95
+        - (theta1_dot * (t99 + (t93 + (t90 + (theta1_dot * t98 + t100)))))
+        - (theta0_dot
+            * (theta1_dot * t102
+                + (t99
+                    + (t93
+                        + (t90
+                            + (t100
+                                - (theta0_dot * (s1 * 10.178770321742652 - t98))))))));
+    h0v[7] = theta0_dot
+        * (theta1_dot * t105 + (t99 + (t93 + (t90 + t94)))
+            - (theta0_dot * (s1 * 5.79783077760141 - t103)))
+        + (theta1_dot * (t99 + (t93 + (t90 + (t94 + (theta1_dot * t103)))))
+            + (t91 + t95));
+    h0v[8] = theta0_dot
+        * (theta1_dot * t8
+            + (t5 + (theta0_dot * (t3 + (t6 * 1.7286073270216438)) - (theta2_dot * t7))))
+        + (theta1_dot * (theta1_dot * t3 - (q21 * theta2_dot * 4.8) + t5)
+            - (theta2_dot * theta2_dot * t2));
+    h0v[9] = theta0_dot
+        * (theta1_dot * t115
+            + (t113
+                + (t114 + (theta0_dot * (t111 + (t69 * 0.9395901072475509)) - t109))))
+        + (theta1_dot * (t113 + (theta1_dot * t111 - t109 + t114))
+            + (theta2_dot * (theta2_dot * t108 - t109) - (t106 * t107)));
+    h0v[10] = theta0_dot
+        * (theta1_dot * t122
+            + (t120 + (t121 + (theta0_dot * (t119 + (t69 * 0.5207230741328629))))))
+        + (theta1_dot * (t120 + (theta1_dot * t119 + t121))
+            + (theta2_dot * (theta2_dot * t117 - t118) - (t106 * t116)));
+    h0v[11] = theta0_dot
+        * (theta1_dot * t129
+            + (t127 + (t128 + (theta0_dot * (t126 + (t69 * 0.3053103562393271))))))
+        + (theta1_dot * (t127 + (theta1_dot * t126 + t128))
+            + (theta2_dot * (theta2_dot * t124 - t125) - (t106 * t123)));
+    chv[0] = (-(theta3_dot * (theta3_dot * t134 + t135)))
+        - (theta2_dot * (theta2_dot * t139 + (t135 + t138)))
+        - (theta1_dot * (theta1_dot * t142 + t143))
+        - (theta0_dot
+            * (theta0_dot * (t142 + (c0 * 0.8))
+                + (t143 + (theta1_dot * (t140 + (t10 * 3.0) - (4.0 * t141))))));
+    chv[1] = (-(theta3_dot * (theta3_dot * t145 + t146)))
+        - (theta2_dot * (theta2_dot * t149 + (t146 + t148)))
+        - (theta1_dot * (theta1_dot * t152 + t153))
+        - (theta0_dot
+            * (theta0_dot * (t152 + (s0 * 0.8))
+                + (t153 + (theta1_dot * (t150 + (t9 * 3.0) + (4.0 * t151))))));
+    chv[2] = theta0_dot * t170
+        - (theta1_dot
+            * (theta0_dot * (s1 * 2.4000000000000004 + t177 + t178 + (3.2 * t171) + t179)
+                + (theta1_dot * t176 - t170)))
+        - (theta3_dot
+            * (theta0_dot * t192
+                + (theta1_dot * t192 + (theta3_dot * t185 - t159 - t160 - t161))))
+        - (theta2_dot
+            * (theta0_dot * t198
+                + (theta1_dot * t198
+                    + (theta2_dot * t195 + (theta3_dot * t192 - t159 - t160 - t161)))));
+    chv[3] = theta1_dot * t205 + (theta0_dot * (t205 + (theta0_dot * t176)))
+        - (theta2_dot
+            * (theta0_dot * t207 + (t208 + (theta2_dot * t206 - t200 - t202 - t203))))
+        - (theta3_dot
+            * (theta0_dot * t210
+                + (t211
+                    + (theta2_dot * t210 + (theta3_dot * t209 - t200 - t202 - t203)))));
+    chv[4] = theta0_dot * (t221 + (t208 + (t214 + (theta0_dot * t195)) - t218 - t220))
+        + (theta1_dot * (t221 + (t214 + (theta1_dot * t206) - t218 - t220))
+            + (theta2_dot * t214 - (theta3_dot * (t217 + (theta3_dot * t215 - t214)))));
+    chv[5] = theta0_dot * (t225 + (t222 + (t217 + (t211 + (theta0_dot * t185))) - t224))
+        + (theta1_dot * (t225 + (t222 + (t217 + (theta1_dot * t209)) - t224))
+            + (theta2_dot * (theta2_dot * t215 + t222) + (theta3_dot * t222)));
+    chv[6] = t232;
+    chv[7] = -t232;
+    chv[8] = 0.0;
+    chv[9] = t242;
+    chv[10] = 4.0 * t233 - t236 - t240 - t241;
+    chv[11] = t242;
+}
+
 /// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],

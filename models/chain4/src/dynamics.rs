@@ -1492,6 +1492,575 @@ pub fn coriolis_matrix(
     ch[11][11] = 0.0;
 }
 
+/// Coriolis and centrifugal forces split by payload mass: H·ζ̇ = h0v + m·chv, without forming H.
+pub fn coriolis_forces(
+    zeta: &[f64; DOF],
+    zeta_dot: &[f64; DOF],
+    trig: &Trig,
+    h0v: &mut [f64; DOF],
+    chv: &mut [f64; DOF],
+) {
+    let q31 = zeta[8];
+    let theta3_dot = zeta_dot[5];
+    let t0 = theta3_dot * theta3_dot;
+    let theta2_dot = zeta_dot[4];
+    let s3 = trig.sin[3];
+    let q21 = zeta[7];
+    let c3 = trig.cos[3];
+    let t1 = q21 * c3;
+    let t2 = q31 * 2.2;
+    let t3 = s3 * 2.7729742537638873 - t2 - (t1 * 3.9613917910912675);
+    let q21_dot = zeta_dot[7];
+    let t4 = s3 * q21_dot * 7.922783582182535;
+    let theta1_dot = zeta_dot[3];
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t5 = c3 * s2 + (s3 * c2);
+    let t6 = t3 + (t5 * 1.9806958955456337);
+    let t7 = q31 * 4.4;
+    let t8 = s3 * 5.545948507527775 - t7 - (t1 * 7.922783582182535);
+    let t9 = theta2_dot * t8;
+    let t10 = theta3_dot * t7;
+    let theta0_dot = zeta_dot[2];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t11 = c2 * s1 + (s2 * c1);
+    let t12 = c2 * c1 - (s2 * s1);
+    let t13 = c3 * t11 + (s3 * t12);
+    let t14 = t8 + (3.9613917910912675 * t5);
+    let q32 = zeta[9];
+    let t15 = theta3_dot * 4.4;
+    let t16 = theta2_dot * 4.4;
+    let theta4_dot = zeta_dot[6];
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let t17 = c1 * s0 + (s1 * c0);
+    let t18 = c1 * c0 - (s1 * s0);
+    let t19 = c2 * t17 + (s2 * t18);
+    let t20 = c2 * t18 - (s2 * t17);
+    let t21 = c3 * t19 + (s3 * t20);
+    let t22 = c3 * t20 - (s3 * t19);
+    let s4 = trig.sin[4];
+    let c4 = trig.cos[4];
+    let t23 = t22 * c4 - (t21 * s4);
+    let q41_dot = zeta_dot[10];
+    let q42_dot = zeta_dot[11];
+    let t24 = q41_dot * 1.409385160871326 + (q42_dot * 0.7810846111992942);
+    let t25 = t23 * t24;
+    let t26 = t21 * c4 + (t22 * s4);
+    let q41 = zeta[10];
+    let q42 = zeta[11];
+    let t27 = q41 * 0.704692580435663 + (q42 * 0.3905423055996471);
+    let t28 = t23 * 0.405 - (t26 * t27);
+    let q31_dot = zeta_dot[8];
+    let t29 = 1.409385160871326 * q41 + (0.7810846111992942 * q42);
+    let t30 = t23 * 0.81 - (t26 * t29);
+    let t31 = theta4_dot * t30;
+    let t32 = q31 * t21;
+    let t33 = 2.2 * t22;
+    let t34 = t28 + t33 - (1.9806958955456337 * t32);
+    let t35 = 3.9613917910912675 * (t22 * q31_dot);
+    let t36 = q21_dot * t20;
+    let t37 = t30 + (4.4 * t22) - (3.9613917910912675 * t32);
+    let t38 = q21 * t19;
+    let t39 = t34 + (t20 * 7.909999999999999) - (t38 * 10.54047114613869);
+    let t40 = theta3_dot * t37 + (t31 + (t25 + (t35 + (t36 * 21.08094229227738))));
+    let t41 = t37 + (t20 * 15.819999999999999) - (t38 * 21.08094229227738);
+    let t42 = t39 + (t18 * 10.9);
+    let t43 = t40 + (theta2_dot * t41);
+    let t44 = t24 * t26;
+    let t45 = t23 * t27 + (t26 * 0.405);
+    let t46 = t23 * t29 + (t26 * 0.81);
+    let t47 = theta4_dot * t46;
+    let t48 = q31 * t22;
+    let t49 = 2.2 * t21;
+    let t50 = t45 + t49 + (1.9806958955456337 * t48);
+    let t51 = 3.9613917910912675 * (t21 * q31_dot);
+    let t52 = q21_dot * t19;
+    let t53 = t46 + (4.4 * t21) + (3.9613917910912675 * t48);
+    let t54 = q21 * t20;
+    let t55 = t50 + (t19 * 7.909999999999999) + (10.54047114613869 * t54);
+    let t56 = theta3_dot * t53 + (t47 + (t44 + (t51 + (21.08094229227738 * t52))));
+    let t57 = t53 + (t19 * 15.819999999999999) + (21.08094229227738 * t54);
+    let t58 = t55 + (t17 * 10.9);
+    let t59 = t56 + (theta2_dot * t57);
+    let q32_dot = zeta_dot[9];
+    let t60 = q32 * q32_dot;
+    let t61 = -t14;
+    let t62 = q31_dot * (t61 - (3.9613917910912675 * t13));
+    let t63 = c3 * t12 - (s3 * t11);
+    let t64 = t13 * c4 + (s4 * t63);
+    let t65 = c3 * c2 - (s3 * s2);
+    let t66 = t5 * c4 + (s4 * t65);
+    let t67 = s3 * c4 + (c3 * s4);
+    let t68 = c3 * c4 - (s3 * s4);
+    let t69 = q21 * t68;
+    let t70 = q42 * 1.8;
+    let t71 = 0.7810846111992942 * t66;
+    let t72 = t67 * 1.0935184556790118;
+    let t73 = s4 * 0.8591930723192237;
+    let t74 = t69 * 1.5621692223985884;
+    let t75 = q42_dot * (t70 - (0.7810846111992942 * t64) - t71 - t72 - t73 + t74);
+    let t76 = q41 * 1.8;
+    let t77 = 1.409385160871326 * t66;
+    let t78 = t67 * 1.973139225219856;
+    let t79 = s4 * 1.5503236769584587;
+    let t80 = t69 * 2.818770321742652;
+    let t81 = q41_dot * (t76 - (1.409385160871326 * t64) - t77 - t78 - t79 + t80);
+    let t82 = q31 * c3;
+    let t83 = q41 * 2.818770321742652 + (q42 * 1.5621692223985884);
+    let t84 = t68 * t83;
+    let t85 = q21 * 38.2;
+    let t86 = s2 * 21.08094229227738;
+    let t87 = s3 * 8.8;
+    let t88 = t67 * 1.62;
+    let t89 = 7.922783582182535 * t82;
+    let t90 = 4.4 * t60;
+    let t91 = q21_dot * (t84 + (t85 - (t11 * 21.08094229227738) - t86 + t87 + t88 + t89))
+        + (t81 + (t75 + (t62 + t90)));
+    let t92 = c4 * t63 - (t13 * s4);
+    let t93 = t27 * t92;
+    let t94 = c4 * t65 - (t5 * s4);
+    let t95 = t27 * t94;
+    let t96 = t67 * (q21 * t29 + 0.567);
+    let t97 = t68
+        * (q21 * 0.81 - (q41 * 0.986569612609928) - (q42 * 0.5467592278395059));
+    let t98 = c4 * (q41 * 0.7751618384792294 + (q42 * 0.42959653615961185));
+    let t99 = 0.405 * t64;
+    let t100 = 0.405 * t66;
+    let t101 = s4 * 0.44550000000000006;
+    let t102 = t98 + (t96 + (t95 + (t93 + (t99 + t100 + t101))) - t97);
+    let t103 = t29 * t92;
+    let t104 = t29 * t94;
+    let t105 = t67 * (q21 * t83 + 1.134);
+    let t106 = t68
+        * (q21 * 1.62 - (q41 * 1.973139225219856) - (q42 * 1.0935184556790118));
+    let t107 = c4 * (q41 * 1.5503236769584587 + (q42 * 0.8591930723192237));
+    let t108 = 0.81 * t64;
+    let t109 = 0.81 * t66;
+    let t110 = s4 * 0.8910000000000001;
+    let t111 = t107 + (t105 + (t104 + (t103 + (t108 + t109 + t110))) - t106);
+    let t112 = theta4_dot * t111;
+    let t113 = q21 * t12;
+    let t114 = q31 * t63;
+    let t115 = t11 * 7.909999999999999;
+    let t116 = 2.2 * t13;
+    let t117 = t93
+        + (t99 + (s1 * 10.9 + t115 + t116) + (10.54047114613869 * t113)
+            + (1.9806958955456337 * t114));
+    let t118 = t11 * 15.819999999999999;
+    let t119 = 4.4 * t13;
+    let t120 = t112 - t91;
+    let t121 = q31 * (t63 + t65);
+    let t122 = q21 * (c2 + t12);
+    let t123 = s2 * 7.909999999999999;
+    let t124 = 2.2 * t5;
+    let t125 = 1.9806958955456337 * t121;
+    let t126 = t95
+        + (t93 + (t100 + (t99 + (t116 + (t115 + t123) + t124))) + t125
+            + (10.54047114613869 * t122));
+    let t127 = s2 * 15.819999999999999;
+    let t128 = 4.4 * t5;
+    let t129 = 3.9613917910912675 * t121;
+    let t130 = t104
+        + (t103 + (t109 + (t108 + (t119 + (t118 + t127) + t128))) + t129
+            + (21.08094229227738 * t122));
+    let t131 = q31 * q21;
+    let t132 = s3 * (3.08 + (3.9613917910912675 * t131));
+    let t133 = q21 * 4.4;
+    let t134 = c3 * (t133 - (q31 * 2.7729742537638873));
+    let t135 = t116 + t124;
+    let t136 = t96 + (t132 + (t95 + (t125 + (t93 + (t100 + (t99 + t135))))) - t134)
+        - t97;
+    let t137 = s3 * (6.16 + (7.922783582182535 * t131));
+    let t138 = c3 * (q21 * 8.8 - (q31 * 5.545948507527775));
+    let t139 = t105
+        + (t137 + (t104 + (t129 + (t103 + (t109 + (t108 + (t119 + t128)))))) - t138)
+        - t106;
+    let t140 = q31_dot * t61;
+    let t141 = t74 + (t70 - t71 - t72 - t73);
+    let t142 = q42_dot * t141;
+    let t143 = t80 + (t76 - t77 - t78 - t79);
+    let t144 = q41_dot * t143;
+    let t145 = t84 + (t89 + (t88 + (t87 + (t85 - t86))));
+    let t146 = q21_dot * t145 + (t144 + (t142 + (t90 + t140)));
+    let t147 = q21 * c2;
+    let t148 = q31 * t65;
+    let t149 = 1.9806958955456337 * t148;
+    let t150 = t95 + (t100 + (t123 + t124) + (10.54047114613869 * t147) + t149);
+    let t151 = 3.9613917910912675 * t148;
+    let t152 = t104 + (t109 + (t127 + t128) + (21.08094229227738 * t147) + t151);
+    let t153 = theta1_dot * t152;
+    let t154 = t98 + (t96 + (t95 + (t100 + t101)) - t97);
+    let t155 = t107 + (t105 + (t104 + (t109 + t110)) - t106);
+    let t156 = theta1_dot * t155;
+    let t157 = t96 + (t132 + (t95 + (t149 + (t100 + t124))) - t134) - t97;
+    let t158 = t105 + (t137 + (t104 + (t151 + (t109 + t128))) - t138) - t106;
+    let t159 = theta1_dot * t158;
+    let t160 = q31_dot * (-t8);
+    let t161 = t74 + (t70 - t72 - t73);
+    let t162 = q42_dot * t161;
+    let t163 = t80 + (t76 - t78 - t79);
+    let t164 = q41_dot * t163;
+    let t165 = t84 + (t89 + (t88 + (t85 + t87)));
+    let t166 = q21_dot * t165 + (t164 + (t162 + (t90 + t160)));
+    let t167 = t98 + (t96 + t101 - t97);
+    let t168 = t107 + (t105 + t110 - t106);
+    let t169 = theta2_dot * t168;
+    let t170 = theta4_dot * t168;
+    let t171 = t96 + (t132 - t134) - t97;
+    let t172 = t105 + (t137 - t138) - t106;
+    let t173 = theta2_dot * t172;
+    let t174 = t70 - t73;
+    let t175 = q42_dot * t174;
+    let t176 = t76 - t79;
+    let t177 = q41_dot * t176;
+    let t178 = t177 + (t175 + (4.4 * (t60 + (q31 * q31_dot))));
+    let t179 = t98 + t101;
+    let t180 = t107 + t110;
+    let t181 = theta3_dot * t180;
+    let t182 = theta4_dot * t180;
+    let t183 = t84 + (t89 + (t87 + t88));
+    let t184 = q21_dot * t183;
+    let t185 = 1.8 * (q41_dot * q41 + (q42_dot * q42));
+    let t186 = t84 + t88;
+    let t187 = q21_dot * t186;
+    let t188 = t67 * (q41_dot * 2.818770321742652 + (q42_dot * 1.5621692223985884));
+    let t189 = t29 * t68 + (0.81 * t67);
+    let t190 = theta4_dot * t186;
+    let t191 = s3 * 4.4;
+    let t192 = t189 + t191 + (3.9613917910912675 * t82);
+    let t193 = 7.922783582182535 * (s3 * q31_dot);
+    let t194 = t190 + (t188 + t193);
+    let t195 = theta3_dot * t183;
+    let t196 = t192 + (q21 * 19.1);
+    let t197 = s2 * 10.54047114613869 - t196;
+    let t198 = theta2_dot * t165;
+    let t199 = theta4_dot * theta4_dot;
+    let t200 = q41 * 0.9;
+    let t201 = s4 * 0.7751618384792294 - t200;
+    let t202 = theta4_dot * t76;
+    let t203 = t201 + (t67 * 0.986569612609928) - (1.409385160871326 * t69);
+    let t204 = q21_dot * t67;
+    let t205 = theta3_dot * (-t176);
+    let t206 = 2.818770321742652 * t204;
+    let t207 = t203 + (0.704692580435663 * t66);
+    let t208 = theta2_dot * (-t163);
+    let t209 = q42 * 0.9;
+    let t210 = s4 * 0.42959653615961185 - t209;
+    let t211 = theta4_dot * t70;
+    let t212 = t210 + (t67 * 0.5467592278395059) - (0.7810846111992942 * t69);
+    let t213 = theta3_dot * (-t174);
+    let t214 = 1.5621692223985884 * t204 - t211;
+    let t215 = t212 + (0.3905423055996471 * t66);
+    let t216 = theta2_dot * (-t161);
+    let t217 = q41_dot - q42_dot;
+    let t218 = t23 * t217;
+    let t219 = q41 - q42;
+    let t220 = t26 * t219;
+    let t221 = t23 * 0.9 - (t220 * 2.0);
+    let t222 = t218 * 4.0;
+    let t223 = t23 * 1.8 - (t220 * 4.0);
+    let t224 = theta4_dot * t223;
+    let t225 = t221 + (t22 * 1.1);
+    let t226 = t33 + t223;
+    let t227 = t225 + (t20 * 1.4) - (t38 * 2.0);
+    let t228 = theta3_dot * t226 + (t224 + (4.0 * (t36 + t218)));
+    let t229 = t226 + (t20 * 2.8) - (t38 * 4.0);
+    let t230 = t18 + t227;
+    let t231 = t228 + (theta2_dot * t229);
+    let t232 = t26 * t217;
+    let t233 = t23 * t219;
+    let t234 = t26 * 0.9 + (2.0 * t233);
+    let t235 = 4.0 * t232;
+    let t236 = t26 * 1.8 + (4.0 * t233);
+    let t237 = theta4_dot * t236;
+    let t238 = t234 + (t21 * 1.1);
+    let t239 = t49 + t236;
+    let t240 = t238 + (t19 * 1.4) + (t54 * 2.0);
+    let t241 = theta3_dot * t239 + (t237 + (4.0 * (t52 + t232)));
+    let t242 = t239 + (t19 * 2.8) + (t54 * 4.0);
+    let t243 = t17 + t240;
+    let t244 = t241 + (theta2_dot * t242);
+    let t245 = q42 * 8.0 - (q41 * 8.0);
+    let t246 = t66 * 4.0;
+    let t247 = t67 * 5.6;
+    let t248 = 4.4 * s4;
+    let t249 = t245 + (t64 * 4.0) + t246 + t247 + t248 - (t69 * 8.0);
+    let t250 = q42_dot * t249;
+    let t251 = q41_dot * (-t249);
+    let t252 = t68 * t219;
+    let t253 = q21 * 8.0;
+    let t254 = s2 * 4.0;
+    let t255 = t67 * 3.6;
+    let t256 = 8.0 * t252;
+    let t257 = q21_dot * (t191 + (t253 - (t11 * 4.0) - t254) + t255 + t256)
+        + (t250 + t251);
+    let t258 = t92 * t219;
+    let t259 = t11 * 1.4;
+    let t260 = t13 * 1.1;
+    let t261 = t64 * 0.9;
+    let t262 = 2.0 * t258;
+    let t263 = s1 + t259 + t260 + t261 + (t113 * 2.0) + t262;
+    let t264 = t11 * 2.8;
+    let t265 = t64 * 1.8;
+    let t266 = 4.0 * t258;
+    let t267 = t94 * t219;
+    let t268 = s2 * 1.4;
+    let t269 = t5 * 1.1;
+    let t270 = t66 * 0.9;
+    let t271 = 2.0 * t267;
+    let t272 = t262 + (t261 + (t260 + (t259 + t268) + t269) + t270 + (t122 * 2.0))
+        + t271;
+    let t273 = s2 * 2.8;
+    let t274 = t66 * 1.8;
+    let t275 = 4.0 * t267;
+    let t276 = t266 + (t265 + (t124 + (t116 + (t264 + t273))) + t274 + (t122 * 4.0))
+        + t275;
+    let t277 = t67 * (1.26 + (4.0 * (q21 * t219)));
+    let t278 = t68 * (q21 * 1.8 - (q41 * 2.8) + (q42 * 2.8));
+    let t279 = c4 * t219;
+    let t280 = s4 * 0.9900000000000001;
+    let t281 = 2.2 * t279;
+    let t282 = t277 + (t271 + (t262 + (t261 + t270 + t280))) - t278 + t281;
+    let t283 = t67 * (2.52 + (t219 * t253));
+    let t284 = t68 * (q21 * 3.6 - (q41 * 5.6) + (q42 * 5.6));
+    let t285 = s4 * 1.9800000000000002;
+    let t286 = 4.4 * t279;
+    let t287 = t283 + (t275 + (t266 + (t265 + t274 + t285))) - t284 + t286;
+    let t288 = s3 * 1.54;
+    let t289 = t1 * 2.2;
+    let t290 = t277 + (t271 + (t262 + (t270 + (t261 + (t260 + t269 + t288)) - t289)))
+        - t278;
+    let t291 = s3 * 3.08;
+    let t292 = c3 * t133;
+    let t293 = t283 + (t275 + (t266 + (t274 + (t265 + (t135 + t291)) - t292))) - t284;
+    let t294 = t68 * t253;
+    let t295 = t248 + (t247 + (t245 + t246)) - t294;
+    let t296 = q42_dot * t295;
+    let t297 = q41_dot * (-t295);
+    let t298 = t256 + (t255 + (t191 + (t253 - t254)));
+    let t299 = q21_dot * t298 + (t296 + t297);
+    let t300 = t271 + (t270 + (t268 + t269) + (t147 * 2.0));
+    let t301 = t275 + (t274 + (t124 + t273) + (t147 * 4.0));
+    let t302 = theta1_dot * t301;
+    let t303 = t281 + (t277 + (t271 + (t270 + t280)) - t278);
+    let t304 = t286 + (t283 + (t275 + (t274 + t285)) - t284);
+    let t305 = theta1_dot * t304;
+    let t306 = t277 + (t271 + (t270 + (t269 + t288) - t289)) - t278;
+    let t307 = t283 + (t275 + (t274 + (t124 + t291) - t292)) - t284;
+    let t308 = theta1_dot * t307;
+    let t309 = t248 + (t245 + t247) - t294;
+    let t310 = q42_dot * t309;
+    let t311 = q41_dot * (-t309);
+    let t312 = t256 + (t255 + (t191 + t253));
+    let t313 = q21_dot * t312 + (t310 + t311);
+    let t314 = t277 + (t288 - t289) - t278;
+    let t315 = t283 + (t291 - t292) - t284;
+    let t316 = theta2_dot * t315;
+    let t317 = t281 + (t277 + t280 - t278);
+    let t318 = t286 + (t283 + t285 - t284);
+    let t319 = theta2_dot * t318;
+    let t320 = t245 + t248;
+    let t321 = q42_dot * t320 + (q41_dot * (-t320));
+    let t322 = t280 + t281;
+    let t323 = t285 + t286;
+    let t324 = theta3_dot * t323;
+    let t325 = theta4_dot * t323;
+    let t326 = t256 + (t191 + t255);
+    let t327 = q21_dot * t326;
+    let t328 = 8.0 * (q41_dot * t219 + (q42_dot * (-t219)));
+    let t329 = t255 + t256;
+    let t330 = q21_dot * t329;
+    let t331 = t67 * 1.8 + (4.0 * t252);
+    let t332 = 8.0 * (t67 * t217);
+    let t333 = theta4_dot * t329;
+    let t334 = t331 + (s3 * 2.2);
+    let t335 = t332 + t333;
+    let t336 = theta3_dot * t326;
+    let t337 = q21 * 4.0;
+    let t338 = t334 + t337;
+    let t339 = s2 * 2.0 - t338;
+    let t340 = theta2_dot * t312;
+    let t341 = t199 * t219;
+    let t342 = q42 * 4.0 - (q41 * 4.0) + (2.2 * s4);
+    let t343 = theta4_dot * t219;
+    let t344 = theta3_dot * (theta3_dot * t342 + (8.0 * (-t343)));
+    let t345 = t342 + (t67 * 2.8) - (t68 * t337);
+    let t346 = theta3_dot * t320;
+    let t347 = 8.0 * (t204 - t343);
+    let t348 = theta2_dot * (t346 + (theta2_dot * t345 + t347));
+    let t349 = t345 + (t66 * 2.0);
+    let t350 = theta2_dot * t309;
+    let t351 = theta1_dot * (t350 + (t346 + (t347 + (theta1_dot * t349))));
+    let t352 = theta0_dot
+        * (theta1_dot * t295
+            + (t350 + (t346 + (t347 + (theta0_dot * (t349 + (t64 * 2.0)))))));
+    h0v[0] = (-(theta4_dot * (t25 + (theta4_dot * t28))))
+        - (theta3_dot * (theta3_dot * t34 + (t31 + (t25 + t35))))
+        - (theta2_dot * (theta2_dot * t39 + t40))
+        - (theta1_dot * (theta1_dot * t42 + t43))
+        - (theta0_dot
+            * (theta0_dot * (t42 + (c0 * 14.9))
+                + (t43 + (theta1_dot * (t41 + (t18 * 21.8))))));
+    h0v[1] = (-(theta4_dot * (t44 + (theta4_dot * t45))))
+        - (theta3_dot * (theta3_dot * t50 + (t47 + (t44 + t51))))
+        - (theta2_dot * (theta2_dot * t55 + t56))
+        - (theta1_dot * (theta1_dot * t58 + t59))
+        - (theta0_dot
+            * (theta0_dot * (t58 + (s0 * 14.9))
+                + (t59 + (theta1_dot * (t57 + (t17 * 21.8))))));
+    h0v[2] = theta0_dot * t91
+        - (theta4_dot * (theta0_dot * t111 + (theta4_dot * t102 - t75 - t81)))
+        - (theta1_dot
+            * (theta0_dot
+                * (t103
+                    + (t108 + (s1 * 21.8 + t118 + t119) + (21.08094229227738 * t113)
+                        + (3.9613917910912675 * t114))) + (theta1_dot * t117 + t120)))
+        - (theta2_dot
+            * (theta0_dot * t130 + (theta1_dot * t130 + (t120 + (theta2_dot * t126)))))
+        - (theta3_dot
+            * (theta0_dot * t139
+                + (theta1_dot * t139
+                    + (theta2_dot * t139
+                        + (theta3_dot * t136 + (t112 - t90 - t62 - t75 - t81))))));
+    h0v[3] = theta1_dot * t146 + (theta0_dot * (t146 + (theta0_dot * t117)))
+        - (theta2_dot * (theta0_dot * t152 + (t153 + (theta2_dot * t150 - t146))))
+        - (theta4_dot
+            * (theta0_dot * t155
+                + (t156 + (theta2_dot * t155 + (theta4_dot * t154 - t142 - t144)))))
+        - (theta3_dot
+            * (theta0_dot * t158
+                + (t159
+                    + (theta2_dot * t158
+                        + (theta3_dot * t157
+                            + (theta4_dot * t155 - t90 - t140 - t142 - t144))))));
+    h0v[4] = theta0_dot * (t153 + (t166 + (theta0_dot * t126)) - t170)
+        + (theta2_dot * t166 + (theta1_dot * (t166 + (theta1_dot * t150)))
+            - (theta4_dot
+                * (theta1_dot * t168 + (t169 + (theta4_dot * t167 - t162 - t164)))))
+        - (theta3_dot
+            * (theta0_dot * t172
+                + (theta1_dot * t172
+                    + (t173
+                        + (theta3_dot * t171 + (t170 - t90 - t160 - t162 - t164))))));
+    h0v[5] = theta0_dot * (t184 + (t173 + (t159 + (t178 + (theta0_dot * t136))) - t182))
+        + (theta1_dot * (t184 + (t173 + (t178 + (theta1_dot * t157)) - t182))
+            + (theta2_dot * (t184 + (t178 + (theta2_dot * t171) - t182))
+                + (theta3_dot * t178
+                    - (theta4_dot * (t181 + (theta4_dot * t179 - t175 - t177))))));
+    h0v[6] = theta0_dot
+        * (t187 + (t181 + (t169 + (t156 + (t185 + (theta0_dot * t102))))))
+        + (theta1_dot * (t187 + (t181 + (t169 + (t185 + (theta1_dot * t154)))))
+            + (theta2_dot * (t187 + (t181 + (t185 + (theta2_dot * t167))))
+                + (theta3_dot * (theta3_dot * t179 + t185) + (theta4_dot * t185))));
+    h0v[7] = (-(theta4_dot * (t188 + (theta4_dot * t189))))
+        - (theta3_dot * (theta3_dot * t192 + t194))
+        - (theta2_dot * (theta2_dot * t196 + (t194 + t195)))
+        - (theta1_dot * (t198 + (t195 + (t190 + (t188 + (t193 - (theta1_dot * t197)))))))
+        - (theta0_dot
+            * (t198
+                + (t195
+                    + (t190
+                        + (t188
+                            + (t193
+                                - (theta0_dot * (t197 + (t11 * 10.54047114613869)))))))
+                - (theta1_dot * (-t145))));
+    h0v[8] = theta0_dot
+        * (theta1_dot * t14
+            + (t9 + (t4 + (theta0_dot * (t6 + (1.9806958955456337 * t13)) - t10))))
+        + (theta1_dot * (t9 + (t4 + (theta1_dot * t6 - t10)))
+            + (theta2_dot * (theta2_dot * t3 - (q31 * theta3_dot * 4.4) + t4)
+                - (t0 * t2)));
+    h0v[9] = t0 * q32 * -2.2 - (theta2_dot * q32 * (theta2_dot * 2.2 + t15))
+        - (theta1_dot * q32 * (t15 + (2.2 * theta1_dot + t16)))
+        - (theta0_dot * q32 * (t15 + (t16 + (2.2 * theta0_dot + (4.4 * theta1_dot)))));
+    h0v[10] = theta0_dot
+        * (theta1_dot * (-t143)
+            + (t208
+                + (t205
+                    + (t206
+                        + (theta0_dot * (t207 + (0.704692580435663 * t64)) - t202)))))
+        + (theta1_dot * (t208 + (t205 + (t206 + (theta1_dot * t207 - t202))))
+            + (theta2_dot * (t205 + (theta2_dot * t203 - t202 + t206))
+                + (theta3_dot * (theta3_dot * t201 - t202) - (t199 * t200))));
+    h0v[11] = theta0_dot
+        * (theta1_dot * (-t141)
+            + (t216
+                + (t213 + (t214 + (theta0_dot * (t215 + (0.3905423055996471 * t64)))))))
+        + (theta1_dot * (t216 + (t213 + (t214 + (theta1_dot * t215))))
+            + (theta2_dot * (t213 + (theta2_dot * t212 + t214))
+                + (theta3_dot * (theta3_dot * t210 - t211) - (t199 * t209))));
+    chv[0] = (-(theta4_dot * (theta4_dot * t221 + t222)))
+        - (theta3_dot * (theta3_dot * t225 + (t222 + t224)))
+        - (theta2_dot * (theta2_dot * t227 + t228))
+        - (theta1_dot * (theta1_dot * t230 + t231))
+        - (theta0_dot
+            * (theta0_dot * (c0 + t230) + (t231 + (theta1_dot * (t229 + (t18 * 2.0))))));
+    chv[1] = (-(theta4_dot * (theta4_dot * t234 + t235)))
+        - (theta3_dot * (theta3_dot * t238 + (t235 + t237)))
+        - (theta2_dot * (theta2_dot * t240 + t241))
+        - (theta1_dot * (theta1_dot * t243 + t244))
+        - (theta0_dot
+            * (theta0_dot * (s0 + t243) + (t244 + (theta1_dot * (t242 + (t17 * 2.0))))));
+    chv[2] = theta0_dot * t257
+        - (theta1_dot
+            * (theta0_dot * (t116 + (s1 * 2.0 + t264) + t265 + (t113 * 4.0) + t266)
+                + (theta1_dot * t263 - t257)))
+        - (theta2_dot
+            * (theta0_dot * t276 + (theta1_dot * t276 + (theta2_dot * t272 - t257))))
+        - (theta4_dot
+            * (theta0_dot * t287
+                + (theta1_dot * t287
+                    + (theta2_dot * t287 + (theta4_dot * t282 - t250 - t251)))))
+        - (theta3_dot
+            * (theta0_dot * t293
+                + (theta1_dot * t293
+                    + (theta2_dot * t293
+                        + (theta3_dot * t290 + (theta4_dot * t287 - t250 - t251))))));
+    chv[3] = theta1_dot * t299 + (theta0_dot * (t299 + (theta0_dot * t263)))
+        - (theta2_dot * (theta0_dot * t301 + (t302 + (theta2_dot * t300 - t299))))
+        - (theta4_dot
+            * (theta0_dot * t304
+                + (t305 + (theta2_dot * t304 + (theta4_dot * t303 - t296 - t297)))))
+        - (theta3_dot
+            * (theta0_dot * t307
+                + (t308
+                    + (theta2_dot * t307
+                        + (theta3_dot * t306 + (theta4_dot * t304 - t296 - t297))))));
+    chv[4] = theta0_dot * (t302 + (t313 + (theta0_dot * t272)))
+        + (theta2_dot * t313 + (theta1_dot * (t313 + (theta1_dot * t300))))
+        - (theta3_dot
+            * (theta0_dot * t315
+                + (theta1_dot * t315 + (t316 + (theta3_dot * t314 - t310 - t311)))))
+        - (theta4_dot
+            * (theta0_dot * t318
+                + (theta1_dot * t318
+                    + (t319
+                        + (theta3_dot * t318 + (theta4_dot * t317 - t310 - t311))))));
+    chv[5] = theta0_dot * (t327 + (t316 + (t308 + (t321 + (theta0_dot * t290))) - t325))
+        + (theta1_dot * (t327 + (t316 + (t321 + (theta1_dot * t306)) - t325))
+            + (theta2_dot * (t327 + (t321 + (theta2_dot * t314) - t325))
+                + (theta3_dot * t321
+                    - (theta4_dot * (t324 + (theta4_dot * t322 - t321))))));
+    chv[6] = theta0_dot
+        * (t330 + (t328 + (t324 + (t319 + (t305 + (theta0_dot * t282))))))
+        + (theta1_dot * (t330 + (t328 + (t324 + (t319 + (theta1_dot * t303)))))
+            + (theta2_dot * (t330 + (t328 + (t324 + (theta2_dot * t317))))
+                + (theta3_dot * (theta3_dot * t322 + t328) + (theta4_dot * t328))));
+    chv[7] = (-(theta4_dot * (theta4_dot * t331 + t332)))
+        - (theta3_dot * (theta3_dot * t334 + t335))
+        - (theta2_dot * (theta2_dot * t338 + (t335 + t336)))
+        - (theta1_dot * (t340 + (t336 + (t333 + (t332 - (theta1_dot * t339))))))
+        - (theta0_dot
+            * (t340 + (t336 + (t333 + (t332 - (theta0_dot * (t339 + (t11 * 2.0))))))
+                - (theta1_dot * (-t298))));
+    chv[8] = 0.0;
+    chv[9] = 0.0;
+    chv[10] = t352 + (t351 + (t348 + (t344 + (4.0 * (-t341)))));
+    chv[11] = 4.0 * t341 - t344 - t348 - t351 - t352;
+}
+
 /// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],

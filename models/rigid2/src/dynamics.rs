@@ -278,6 +278,80 @@ pub fn coriolis_matrix(
     ch[4][4] = 0.0;
 }
 
+/// Coriolis and centrifugal forces split by payload mass: H·ζ̇ = h0v + m·chv, without forming H.
+pub fn coriolis_forces(
+    zeta: &[f64; DOF],
+    zeta_dot: &[f64; DOF],
+    trig: &Trig,
+    h0v: &mut [f64; DOF],
+    chv: &mut [f64; DOF],
+) {
+    let _ = zeta;
+    let theta2_dot = zeta_dot[4];
+    let theta0_dot = zeta_dot[2];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t0 = s1 * c2 + (c1 * s2);
+    let t1 = s2 + t0;
+    let t2 = theta0_dot * t1;
+    let t3 = theta2_dot * t1;
+    let theta1_dot = zeta_dot[3];
+    let t4 = s1 * 38.0 + (t0 * 7.5);
+    let t5 = theta2_dot * s2;
+    let t6 = 15.0 * theta1_dot;
+    let t7 = theta2_dot * 7.5;
+    let t8 = s2 * (theta1_dot * theta1_dot);
+    let t9 = s1 * 4.0 + (t0 * 5.0);
+    let t10 = theta1_dot * 10.0;
+    let t11 = theta2_dot * 5.0;
+    let t12 = theta2_dot * theta2_dot;
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let t13 = c1 * s0 + (s1 * c0);
+    let t14 = c1 * c0 - (s1 * s0);
+    let t15 = c2 * t14 - (s2 * t13);
+    let t16 = t12 * t15;
+    let t17 = t14 * 19.0 + (t15 * 3.75);
+    let t18 = t7 * t15;
+    let t19 = c2 * t13 + (s2 * t14);
+    let t20 = t12 * t19;
+    let t21 = t13 * 19.0 + (3.75 * t19);
+    let t22 = t7 * t19;
+    let t23 = t14 * 2.0 + (t15 * 2.5);
+    let t24 = t11 * t15;
+    let t25 = t13 * 2.0 + (t19 * 2.5);
+    let t26 = t11 * t19;
+    h0v[0] = t16 * -3.75 - (theta1_dot * (theta1_dot * t17 + t18))
+        - (theta0_dot
+            * (theta0_dot * (t17 + (c0 * 37.0))
+                + (t18 + (theta1_dot * (38.0 * t14 + (7.5 * t15))))));
+    h0v[1] = -3.75 * t20 - (theta1_dot * (theta1_dot * t21 + t22))
+        - (theta0_dot
+            * (theta0_dot * (t21 + (s0 * 37.0))
+                + (t22 + (theta1_dot * (38.0 * t13 + (7.5 * t19))))));
+    h0v[2] = (-(theta2_dot * (t2 * 15.0 + (t3 * 7.5))))
+        - (theta1_dot
+            * (theta0_dot * (s1 * 76.0 + (t0 * 15.0))
+                + (theta1_dot * t4 + (t3 * 15.0))));
+    h0v[3] = (-(t5 * (t6 + t7))) - (theta0_dot * (15.0 * t5 - (theta0_dot * t4)));
+    h0v[4] = theta0_dot * (s2 * t6 + (t2 * 7.5)) + (7.5 * t8);
+    chv[0] = t16 * -2.5 - (theta1_dot * (theta1_dot * t23 + t24))
+        - (theta0_dot
+            * (theta0_dot * (t23 + (c0 * 2.0))
+                + (t24 + (theta1_dot * (4.0 * t14 + (5.0 * t15))))));
+    chv[1] = t20 * -2.5 - (theta1_dot * (theta1_dot * t25 + t26))
+        - (theta0_dot
+            * (theta0_dot * (t25 + (s0 * 2.0))
+                + (t26 + (theta1_dot * (4.0 * t13 + (5.0 * t19))))));
+    chv[2] = (-(theta2_dot * (t2 * 10.0 + (t3 * 5.0))))
+        - (theta1_dot
+            * (theta0_dot * (s1 * 8.0 + (t0 * 10.0)) + (theta1_dot * t9 + (t3 * 10.0))));
+    chv[3] = (-(t5 * (t10 + t11))) - (theta0_dot * (t5 * 10.0 - (theta0_dot * t9)));
+    chv[4] = theta0_dot * (s2 * t10 + (t2 * 5.0)) + (t8 * 5.0);
+}
+
 /// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],

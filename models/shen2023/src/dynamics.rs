@@ -678,6 +678,189 @@ pub fn coriolis_matrix(
     ch[8][8] = 0.0;
 }
 
+/// Coriolis and centrifugal forces split by payload mass: H·ζ̇ = h0v + m·chv, without forming H.
+pub fn coriolis_forces(
+    zeta: &[f64; DOF],
+    zeta_dot: &[f64; DOF],
+    trig: &Trig,
+    h0v: &mut [f64; DOF],
+    chv: &mut [f64; DOF],
+) {
+    let q11 = zeta[5];
+    let theta1_dot = zeta_dot[3];
+    let t0 = theta1_dot * theta1_dot;
+    let theta0_dot = zeta_dot[2];
+    let s1 = trig.sin[1];
+    let t1 = q11 * 8.0;
+    let q12 = zeta[6];
+    let t2 = theta0_dot * 8.0;
+    let theta2_dot = zeta_dot[4];
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let c1 = trig.cos[1];
+    let t3 = s0 * c1 + (s1 * c0);
+    let t4 = c0 * c1 - (s1 * s0);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t5 = t4 * c2 - (t3 * s2);
+    let q21_dot = zeta_dot[7];
+    let q22_dot = zeta_dot[8];
+    let t6 = q21_dot * 4.697950536237753 + (q22_dot * 2.603615370664314);
+    let t7 = t5 * t6;
+    let t8 = t3 * c2 + (t4 * s2);
+    let q21 = zeta[7];
+    let q22 = zeta[8];
+    let t9 = q21 * 2.3489752681188767 + (q22 * 1.301807685332157);
+    let t10 = t5 * 3.75 - (t8 * t9);
+    let q11_dot = zeta_dot[5];
+    let t11 = 4.697950536237753 * q21 + (2.603615370664314 * q22);
+    let t12 = t5 * 7.5 - (t8 * t11);
+    let t13 = q11 * t3;
+    let t14 = t10 + (t4 * 19.0) - (t13 * 7.202530529256849);
+    let t15 = theta2_dot * t12 + (t7 + (14.405061058513699 * (t4 * q11_dot)));
+    let t16 = t6 * t8;
+    let t17 = t5 * t9 + (t8 * 3.75);
+    let t18 = t5 * t11 + (t8 * 7.5);
+    let t19 = q11 * t4;
+    let t20 = t17 + (t3 * 19.0) + (7.202530529256849 * t19);
+    let t21 = theta2_dot * t18 + (t16 + (14.405061058513699 * (t3 * q11_dot)));
+    let q12_dot = zeta_dot[6];
+    let t22 = q12 * q12_dot;
+    let t23 = s1 * c2 + (c1 * s2);
+    let t24 = q22 * 6.0;
+    let t25 = s2 * 5.207230741328628;
+    let t26 = q22_dot * (t24 - (t23 * 5.207230741328628) - t25);
+    let t27 = q21 * 6.0;
+    let t28 = s2 * 9.395901072475507;
+    let t29 = q21_dot * (t27 - (t23 * 9.395901072475507) - t28);
+    let t30 = t29
+        + (t26 + (q11_dot * (q11 * 16.0 - (s1 * 28.810122117027397)) + (16.0 * t22)));
+    let t31 = c1 * c2 - (s1 * s2);
+    let t32 = t11 * t31;
+    let t33 = c2 * t11;
+    let t34 = s2 + t23;
+    let t35 = t32 + t33 + (7.5 * t34);
+    let t36 = q21 * 9.395901072475507 + (q22 * 5.207230741328628);
+    let t37 = t31 * t36;
+    let t38 = c2 * t36;
+    let t39 = t37 + t38 + (t34 * 15.0);
+    let t40 = q11 * c1;
+    let t41 = t32 + (s1 * 38.0 + (7.5 * t23) + (14.405061058513699 * t40));
+    let t42 = t24 - t25;
+    let t43 = q22_dot * t42;
+    let t44 = t27 - t28;
+    let t45 = q21_dot * t44;
+    let t46 = t45 + (t43 + (16.0 * (t22 + (q11 * q11_dot))));
+    let t47 = t33 + (s2 * 7.5);
+    let t48 = t38 + (s2 * 15.0);
+    let t49 = theta1_dot * t48;
+    let t50 = 6.0 * (q21_dot * q21 + (q22_dot * q22));
+    let t51 = theta2_dot * theta2_dot;
+    let t52 = q21 * 3.0;
+    let t53 = s2 * 4.697950536237753 - t52;
+    let t54 = theta2_dot * t27;
+    let t55 = q22 * 3.0;
+    let t56 = s2 * 2.603615370664314 - t55;
+    let t57 = theta2_dot * t24;
+    let t58 = q21_dot - q22_dot;
+    let t59 = q21 - q22;
+    let t60 = t8 * t59;
+    let t61 = t5 * 2.5 - (t60 * 2.0);
+    let t62 = t5 * t58 * 4.0;
+    let t63 = t5 * 5.0 - (t60 * 4.0);
+    let t64 = t61 + (t4 * 2.0);
+    let t65 = t62 + (theta2_dot * t63);
+    let t66 = t5 * t59;
+    let t67 = t8 * 2.5 + (2.0 * t66);
+    let t68 = 4.0 * (t8 * t58);
+    let t69 = t8 * 5.0 + (4.0 * t66);
+    let t70 = t67 + (t3 * 2.0);
+    let t71 = t68 + (theta2_dot * t69);
+    let t72 = q21 - t34 - q22;
+    let t73 = -t72;
+    let t74 = q21_dot * t72 + (q22_dot * t73);
+    let t75 = t31 * t59;
+    let t76 = 4.0 * t75;
+    let t77 = s1 * 4.0 + (t23 * 5.0) + t76;
+    let t78 = 8.0 * t75;
+    let t79 = 8.0 * (-t74);
+    let t80 = c2 * t59;
+    let t81 = 4.0 * t80;
+    let t82 = t76 + t81 + (t34 * 5.0);
+    let t83 = 8.0 * t80;
+    let t84 = t78 + t83 + (t34 * 10.0);
+    let t85 = t59 - s2;
+    let t86 = -t85;
+    let t87 = q21_dot * t85 + (q22_dot * t86);
+    let t88 = 8.0 * t87;
+    let t89 = t81 + (s2 * 5.0);
+    let t90 = t83 + (s2 * 10.0);
+    let t91 = theta1_dot * t90;
+    let t92 = 8.0 * (q21_dot * t59 + (q22_dot * (-t59)));
+    let t93 = t51 * t59;
+    let t94 = theta1_dot * t86;
+    let t95 = theta2_dot * t59;
+    let t96 = theta1_dot * (4.0 * t94 + (8.0 * (-t95)));
+    let t97 = theta0_dot * (4.0 * (theta0_dot * t73) + (8.0 * (t94 - t95)));
+    h0v[0] = (-(theta2_dot * (t7 + (theta2_dot * t10))))
+        - (theta1_dot * (theta1_dot * t14 + t15))
+        - (theta0_dot
+            * (theta0_dot * (t14 + (c0 * 37.0))
+                + (t15
+                    + (theta1_dot * (t12 + (t4 * 38.0) - (14.405061058513699 * t13))))));
+    h0v[1] = (-(theta2_dot * (t16 + (theta2_dot * t17))))
+        - (theta1_dot * (theta1_dot * t20 + t21))
+        - (theta0_dot
+            * (theta0_dot * (t20 + (s0 * 37.0))
+                + (t21
+                    + (theta1_dot * (t18 + (t3 * 38.0) + (14.405061058513699 * t19))))));
+    h0v[2] = theta0_dot * t30
+        - (theta2_dot * (theta0_dot * t39 + (theta2_dot * t35 - t26 - t29)))
+        - (theta1_dot
+            * (theta2_dot * t39
+                + (theta0_dot
+                    * (t37 + (s1 * 76.0 + (t23 * 15.0) + (28.810122117027397 * t40)))
+                    + (theta1_dot * t41 - t30))));
+    h0v[3] = theta0_dot * (t46 + (theta0_dot * t41) - (theta2_dot * t48))
+        + (theta1_dot * t46 - (theta2_dot * (t49 + (theta2_dot * t47 - t43 - t45))));
+    h0v[4] = theta0_dot * (t49 + (t50 + (theta0_dot * t35)))
+        + (theta1_dot * (theta1_dot * t47 + t50) + (theta2_dot * t50));
+    h0v[5] = theta0_dot
+        * (theta0_dot * (s1 * 14.405061058513699 - t1) - (q11 * theta1_dot * 16.0))
+        - (t0 * t1);
+    h0v[6] = t0 * q12 * -8.0 - (theta0_dot * q12 * (t2 + (theta1_dot * 16.0)));
+    h0v[7] = theta0_dot
+        * (theta1_dot * (-t44) + (theta0_dot * (t53 + (4.697950536237753 * t23)) - t54))
+        + (theta1_dot * (theta1_dot * t53 - t54) - (t51 * t52));
+    h0v[8] = theta0_dot
+        * (theta1_dot * (-t42) + (theta0_dot * (t56 + (2.603615370664314 * t23)) - t57))
+        + (theta1_dot * (theta1_dot * t56 - t57) - (t51 * t55));
+    chv[0] = (-(theta2_dot * (theta2_dot * t61 + t62)))
+        - (theta1_dot * (theta1_dot * t64 + t65))
+        - (theta0_dot
+            * (theta0_dot * (t64 + (c0 * 2.0))
+                + (t65 + (theta1_dot * (t63 + (t4 * 4.0))))));
+    chv[1] = (-(theta2_dot * (theta2_dot * t67 + t68)))
+        - (theta1_dot * (theta1_dot * t70 + t71))
+        - (theta0_dot
+            * (theta0_dot * (t70 + (s0 * 2.0))
+                + (t71 + (theta1_dot * (t69 + (t3 * 4.0))))));
+    chv[2] = t2 * t74
+        - (theta1_dot
+            * (theta0_dot * (s1 * 8.0 + (t23 * 10.0) + t78) + (theta1_dot * t77 + t79)))
+        - (theta2_dot
+            * (theta0_dot * t84 + (theta1_dot * t84 + (t79 + (theta2_dot * t82)))));
+    chv[3] = theta0_dot * (theta0_dot * t77 + t88) + (theta1_dot * t88)
+        - (theta2_dot
+            * (theta0_dot * t90 + (t91 + (theta2_dot * t89 + (8.0 * (-t87))))));
+    chv[4] = theta0_dot * (t92 + (t91 + (theta0_dot * t82)))
+        + (theta1_dot * (theta1_dot * t89 + t92) + (theta2_dot * t92));
+    chv[5] = 0.0;
+    chv[6] = 0.0;
+    chv[7] = t97 + (t96 + (4.0 * (-t93)));
+    chv[8] = 4.0 * t93 - t96 - t97;
+}
+
 /// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],

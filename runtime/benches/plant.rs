@@ -1,0 +1,61 @@
+//! Cost of the plant: one full right-hand side (M, H, factor, solve) and the real-time factor
+//! of the open-loop paper scenario (10 s, RK4 at 5 kHz).
+
+use divan::black_box;
+use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
+use flexarm::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::scenario::Scenario;
+use std::path::Path;
+
+fn main() {
+    divan::main();
+}
+
+const ZETA: [f64; paper::DOF] = [0.3, -0.2, 0.4, 0.7, -0.5, 0.01, -0.004, 0.2, -0.03];
+const ZETA_DOT: [f64; paper::DOF] = [0.1, 0.05, -0.2, 0.3, 0.6, 0.02, -0.01, 0.4, 0.1];
+
+/// M, H at the true payload, Q − Hζ̇ − Kζ, Cholesky factorisation and solve.
+#[divan::bench(sample_count = 200, sample_size = 1000)]
+fn right_hand_side(b: divan::Bencher) {
+    let plant = Plant::<Shen2023, { paper::DOF }>::new(6.0, &[], Disturbance::Paper);
+    let mut ws = PlantWorkspace::default();
+    b.bench_local(|| {
+        plant
+            .accelerations(
+                &mut ws,
+                black_box(1.0),
+                black_box(&ZETA),
+                black_box(&ZETA_DOT),
+                black_box(&[1.0, 2.0]),
+            )
+            .expect("positive definite")
+    });
+}
+
+/// The open-loop paper scenario, without writing files: 200 000 right-hand sides for 10 s.
+#[divan::bench(sample_count = 5)]
+fn open_loop_paper_10s(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/open-loop/sinusoid.toml");
+    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    b.bench(|| {
+        flexarm::simulate::run::<Shen2023, { paper::DOF }>(&scenario, &mut |_, _| {})
+            .expect("runs")
+            .summary
+            .evaluations
+    });
+}
+
+/// Cholesky factor and solve of the 9×9 mass matrix alone.
+#[divan::bench(sample_count = 200, sample_size = 1000)]
+fn cholesky_factor_solve(b: divan::Bencher) {
+    let mut ws = PlantWorkspace::<{ paper::DOF }>::default();
+    let m = flexarm::plant::mass_matrix::<Shen2023, { paper::DOF }>(&ZETA, 6.0, &mut ws);
+    let a: [[f64; paper::DOF]; paper::DOF] = m.data.0;
+    b.bench_local(|| {
+        let mut l = black_box(a);
+        let mut x = black_box(ZETA_DOT);
+        flexarm::cholesky::factor(&mut l).expect("positive definite");
+        flexarm::cholesky::solve(&l, &mut x);
+        x
+    });
+}

@@ -1,0 +1,209 @@
+//! The full free-floating system as a plant: forward dynamics M ζ̈ = Q − Hζ̇ − Kζ − Dζ̇
+//! (MODEL.md §2), energy and momenta. Parameters in [`Plant`], buffers in [`PlantWorkspace`];
+//! no allocation per evaluation.
+
+use crate::cholesky;
+use crate::model::GeneratedModel;
+use nalgebra::{ArrayStorage, SMatrix, SVector};
+use std::marker::PhantomData;
+
+/// A square matrix of the model's dimension.
+pub type Mat<const N: usize> = SMatrix<f64, N, N>;
+/// A vector of the model's dimension.
+pub type Vector<const N: usize> = SVector<f64, N>;
+
+/// Joint disturbance ξ acting against the joint torques.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub enum Disturbance {
+    /// ξ = 0.
+    None,
+    /// The paper's ξᵢ = 0.3 θᵢ θ̇ᵢ sin t (MODEL.md §4).
+    Paper,
+}
+
+impl Disturbance {
+    /// ξ for joint `i` (1-based) at time `t`.
+    pub fn value(self, t: f64, theta: f64, theta_dot: f64) -> f64 {
+        match self {
+            Disturbance::None => 0.0,
+            Disturbance::Paper => 0.3 * theta * theta_dot * t.sin(),
+        }
+    }
+}
+
+/// Why the dynamics could not be evaluated.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlantError {
+    /// Cholesky failed: M is not numerically positive definite.
+    #[error("the mass matrix is not positive definite (singular or indefinite)")]
+    SingularMassMatrix,
+}
+
+/// Immutable plant parameters.
+#[derive(Clone, Debug)]
+pub struct Plant<M, const N: usize> {
+    /// True payload mass (kg).
+    pub payload: f64,
+    /// Damping coefficients on the diagonal of D (zero on rigid coordinates).
+    pub damping: [f64; N],
+    /// Joint disturbance.
+    pub disturbance: Disturbance,
+    /// Positions in ζ of the joint angles θ1…θN (where the joint torques act).
+    pub joints: Vec<usize>,
+    _model: PhantomData<M>,
+}
+
+/// Per-evaluation buffers.
+#[derive(Clone, Debug)]
+pub struct PlantWorkspace<const N: usize> {
+    /// M0, Cm.
+    pub m0: [[f64; N]; N],
+    /// Payload regressor of M.
+    pub cm: [[f64; N]; N],
+    /// H0.
+    pub h0: [[f64; N]; N],
+    /// Payload regressor of H.
+    pub ch: [[f64; N]; N],
+    /// H0·ζ̇.
+    pub c0: [f64; N],
+    /// CH·ζ̇.
+    pub cc: [f64; N],
+}
+
+impl<const N: usize> Default for PlantWorkspace<N> {
+    fn default() -> Self {
+        PlantWorkspace {
+            m0: [[0.0; N]; N],
+            cm: [[0.0; N]; N],
+            h0: [[0.0; N]; N],
+            ch: [[0.0; N]; N],
+            c0: [0.0; N],
+            cc: [0.0; N],
+        }
+    }
+}
+
+impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
+    /// A plant with payload mass `payload` and modal damping ratios `ratios`, one per modal
+    /// coordinate in ζ order: dᵢ = 2 ratioᵢ √(kᵢ Mᵢᵢ(0)), Mᵢᵢ(0) the diagonal at ζ = 0.
+    pub fn new(payload: f64, ratios: &[f64], disturbance: Disturbance) -> Self {
+        let zero = [0.0; N];
+        let m = mass_matrix::<M, N>(&zero, payload, &mut PlantWorkspace::default());
+        let mut damping = [0.0; N];
+        let modal: Vec<usize> = (0..N).filter(|&i| M::STIFFNESS[i] > 0.0).collect();
+        for (&i, &r) in modal.iter().zip(ratios) {
+            damping[i] = 2.0 * r * (M::STIFFNESS[i] * m[(i, i)]).sqrt();
+        }
+        let joints = (0..N).filter(|&i| is_joint(M::COORDINATES[i])).collect();
+        Plant {
+            payload,
+            damping,
+            disturbance,
+            joints,
+            _model: PhantomData,
+        }
+    }
+
+    /// Number of joints (torque inputs).
+    pub fn joint_count(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// Generalized forces Q: τᵢ − ξᵢ on the joint angles, zero elsewhere (MODEL.md §2).
+    pub fn generalized_forces(
+        &self,
+        t: f64,
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+        tau: &[f64],
+    ) -> Vector<N> {
+        let mut q = Vector::<N>::zeros();
+        for (k, &i) in self.joints.iter().enumerate() {
+            q[i] = tau[k] - self.disturbance.value(t, zeta[i], zeta_dot[i]);
+        }
+        q
+    }
+
+    /// ζ̈ from M ζ̈ = Q − Hζ̇ − Kζ − Dζ̇.
+    pub fn accelerations(
+        &self,
+        ws: &mut PlantWorkspace<N>,
+        t: f64,
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+        tau: &[f64],
+    ) -> Result<Vector<N>, PlantError> {
+        let trig = M::trig(zeta);
+        M::mass_matrix(zeta, &trig, &mut ws.m0, &mut ws.cm);
+        M::coriolis_forces(zeta, zeta_dot, &trig, &mut ws.c0, &mut ws.cc);
+        let m = self.payload;
+        let q = self.generalized_forces(t, zeta, zeta_dot, tau);
+        let mut rhs = [0.0; N];
+        for i in 0..N {
+            rhs[i] = q[i]
+                - (ws.c0[i] + m * ws.cc[i])
+                - M::STIFFNESS[i] * zeta[i]
+                - self.damping[i] * zeta_dot[i];
+        }
+        // M = M0 + m·Cm into m0's buffer (lower triangle), then factor in place.
+        for i in 0..N {
+            for j in 0..=i {
+                ws.m0[i][j] += m * ws.cm[i][j];
+            }
+        }
+        cholesky::factor(&mut ws.m0).map_err(|_| PlantError::SingularMassMatrix)?;
+        cholesky::solve(&ws.m0, &mut rhs);
+        Ok(Vector::<N>::from(rhs))
+    }
+
+    /// Total energy T + V.
+    pub fn energy(&self, ws: &mut PlantWorkspace<N>, zeta: &[f64; N], zeta_dot: &[f64; N]) -> f64 {
+        let m = mass_matrix::<M, N>(zeta, self.payload, ws);
+        let v = Vector::<N>::from(*zeta_dot);
+        let kinetic = 0.5 * v.dot(&(m * v));
+        let potential: f64 = (0..N)
+            .map(|i| 0.5 * M::STIFFNESS[i] * zeta[i] * zeta[i])
+            .sum();
+        kinetic + potential
+    }
+
+    /// Momenta of a free-floating system: (px, py, l0) with l0 about the inertial origin
+    /// (MODEL.md §2); rows 0 and 1 of Mζ̇ and (Mζ̇)₂ + x0·py − y0·px.
+    pub fn momentum(
+        &self,
+        ws: &mut PlantWorkspace<N>,
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+    ) -> [f64; 3] {
+        let m = mass_matrix::<M, N>(zeta, self.payload, ws);
+        let p = m * Vector::<N>::from(*zeta_dot);
+        [p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]]
+    }
+}
+
+/// True for a joint-angle coordinate θ1…θN (not the base attitude θ0).
+pub fn is_joint(name: &str) -> bool {
+    name.strip_prefix("theta").is_some_and(|k| k != "0")
+}
+
+/// M = M0 + m·Cm as a matrix (both are symmetric, so row- and column-major agree).
+pub fn mass_matrix<M: GeneratedModel<N>, const N: usize>(
+    zeta: &[f64; N],
+    payload: f64,
+    ws: &mut PlantWorkspace<N>,
+) -> Mat<N> {
+    let trig = M::trig(zeta);
+    M::mass_matrix(zeta, &trig, &mut ws.m0, &mut ws.cm);
+    combine(&ws.m0, &ws.cm, payload)
+}
+
+/// `a + m·b` for symmetric arrays, as a matrix.
+pub fn combine<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> Mat<N> {
+    let mut out = [[0.0; N]; N];
+    for (o, (ra, rb)) in out.iter_mut().zip(a.iter().zip(b)) {
+        for (x, (p, q)) in o.iter_mut().zip(ra.iter().zip(rb)) {
+            *x = p + m * q;
+        }
+    }
+    Mat::<N>::from_data(ArrayStorage(out))
+}

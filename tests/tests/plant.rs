@@ -1,0 +1,214 @@
+//! The simulated plant against physics: momentum and energy conservation, RK4's order of
+//! convergence against the adaptive integrator, the shipped scenarios, and the guards.
+
+use flexarm::integrator::Method;
+use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
+use flexarm::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::scenario::Scenario;
+use flexarm::simulate::{run, Outcome, SimError};
+use flexarm_tests::workspace_root;
+use std::path::{Path, PathBuf};
+
+const N: usize = paper::DOF;
+
+fn scenario(rel: &str) -> Scenario {
+    Scenario::from_file(&workspace_root().join(rel)).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn simulate(sc: &Scenario) -> Outcome {
+    run::<Shen2023, N>(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn momentum_stays_zero_under_sinusoidal_torques() {
+    let mut sc = scenario("scenarios/open-loop/sinusoid.toml");
+    sc.method = Method::DormandPrince {
+        rtol: 1e-10,
+        atol: 1e-14,
+    };
+    let s = simulate(&sc).summary;
+    assert!(
+        s.max_abs_px < 1e-9 && s.max_abs_py < 1e-9 && s.max_abs_l0 < 1e-9,
+        "{s:?}"
+    );
+    // The torques do move the arm (a few radians), so the check is not vacuous.
+    assert!(s.final_zeta[3].abs() > 0.5 && s.energy_final > 1.0, "{s:?}");
+}
+
+#[test]
+fn energy_is_conserved_in_free_vibration() {
+    let sc = scenario("scenarios/open-loop/free-vibration.toml");
+    assert!(sc.zero_momentum && matches!(sc.input, flexarm::scenario::Input::Zero));
+    let s = simulate(&sc).summary;
+    assert!(
+        s.max_relative_energy_change < 1e-9,
+        "energy drift {:e}",
+        s.max_relative_energy_change
+    );
+    assert!(
+        s.max_abs_px < 1e-9 && s.max_abs_py < 1e-9 && s.max_abs_l0 < 1e-9,
+        "{s:?}"
+    );
+}
+
+fn final_state(sc: &Scenario) -> Vec<f64> {
+    let o = simulate(sc);
+    let last = o.csv.lines().last().expect("rows");
+    last.split(',')
+        .skip(1)
+        .take(2 * N)
+        .map(|v| v.parse().expect("number"))
+        .collect()
+}
+
+fn distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).fold(0.0, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// RK4 against Dormand–Prince at rtol 1e-12 on the paper model over 10 s. At a 250 Hz
+/// sample rate (the torque held over 4 ms) and RK4 steps of 0.5, 0.25 and 0.125 ms the error
+/// falls about 16× per halving (measured 14.1 and 15.0; coarser steps are not yet
+/// asymptotic on this plant); at the shipped 5 kHz rate RK4 then agrees with the adaptive
+/// solution within what that order predicts, C·h⁴ with C from the finest run.
+#[test]
+fn rk4_converges_at_fourth_order_to_the_adaptive_solution() {
+    let at_rate = |rate: f64, method: Method| {
+        let mut sc = scenario("scenarios/open-loop/sinusoid.toml");
+        sc.control_rate = rate;
+        sc.samples = (sc.duration * rate).round() as usize;
+        sc.output_every = sc.samples;
+        sc.method = method;
+        final_state(&sc)
+    };
+    let reference = at_rate(
+        250.0,
+        Method::DormandPrince {
+            rtol: 1e-12,
+            atol: 1e-15,
+        },
+    );
+    let steps: [f64; 3] = [5e-4, 2.5e-4, 1.25e-4];
+    let errors: Vec<f64> = [8usize, 16, 32]
+        .iter()
+        .map(|&substeps| distance(&at_rate(250.0, Method::Rk4 { substeps }), &reference))
+        .collect();
+    for w in errors.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!(
+            (12.0..20.0).contains(&ratio),
+            "halving the step cut the error by {ratio} ({errors:?})"
+        );
+    }
+    let c = errors[2] / steps[2].powi(4);
+    let h: f64 = 1.0 / 5000.0;
+    let predicted = c * h.powi(4);
+    let adaptive = at_rate(
+        5000.0,
+        Method::DormandPrince {
+            rtol: 1e-12,
+            atol: 1e-15,
+        },
+    );
+    let e = distance(&at_rate(5000.0, Method::Rk4 { substeps: 1 }), &adaptive);
+    assert!(
+        e < 4.0 * predicted,
+        "5 kHz: RK4 − adaptive = {e:e}, fourth order predicts {predicted:e}"
+    );
+}
+
+fn scenario_files(dir: &Path, out: &mut Vec<PathBuf>) {
+    for entry in std::fs::read_dir(dir).expect("scenarios/") {
+        let path = entry.expect("entry").path();
+        if path.is_dir() {
+            scenario_files(&path, out);
+        } else if path.extension().is_some_and(|x| x == "toml") {
+            out.push(path);
+        }
+    }
+}
+
+#[test]
+fn every_shipped_scenario_keeps_the_momentum_zero() {
+    let mut files = Vec::new();
+    scenario_files(&workspace_root().join("scenarios"), &mut files);
+    files.sort();
+    assert!(files.len() >= 2, "{files:?}");
+    for f in files {
+        let sc = Scenario::from_file(&f).unwrap_or_else(|e| panic!("{e}"));
+        let s = simulate(&sc).summary;
+        assert!(
+            s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
+            "{}: {s:?}",
+            f.display()
+        );
+    }
+}
+
+#[test]
+fn divergence_stops_the_run_naming_time_and_quantity() {
+    let text = r#"
+model = "shen2023"
+duration = 5.0
+control_rate = 20.0
+[plant]
+payload = 1.0
+[integrator]
+kind = "rk4"
+[input]
+kind = "constant"
+torque = [300.0, 300.0]
+"#;
+    let sc = Scenario::from_str(text, "diverging.toml").expect("valid scenario");
+    match run::<Shen2023, N>(&sc, &mut |_, _| {}) {
+        Err(SimError::Failed { time, message }) => {
+            assert!(time > 0.0 && time < 5.0, "{time}");
+            assert!(
+                message.contains("not finite") || message.contains("mass matrix"),
+                "{message}"
+            );
+        }
+        Err(e) => panic!("unexpected error {e}"),
+        Ok(o) => panic!(
+            "a 300 N·m torque at 20 Hz RK4 should diverge: {:?}",
+            o.summary
+        ),
+    }
+}
+
+#[test]
+fn singular_mass_matrix_is_an_error() {
+    let plant = Plant::<Shen2023, N>::new(-1.0e4, &[], Disturbance::None);
+    let zeta = [0.0, 0.0, 0.0, 0.3, 0.2, 0.0, 0.0, 0.0, 0.0];
+    let r = plant.accelerations(
+        &mut PlantWorkspace::default(),
+        0.0,
+        &zeta,
+        &[0.0; N],
+        &[0.0, 0.0],
+    );
+    assert!(r.is_err());
+}
+
+#[test]
+fn identical_runs_give_identical_trajectories() {
+    let sc = scenario("scenarios/open-loop/free-vibration.toml");
+    let (a, b) = (simulate(&sc), simulate(&sc));
+    assert_eq!(a.csv, b.csv);
+    let mut sa = a.summary;
+    let mut sb = b.summary;
+    sa.wall_s = 0.0;
+    sb.wall_s = 0.0;
+    assert_eq!(sa, sb);
+}
+
+#[test]
+fn modal_damping_dissipates_energy() {
+    let mut sc = scenario("scenarios/open-loop/free-vibration.toml");
+    sc.damping = vec![0.02; 4];
+    let o = simulate(&sc);
+    let energy: Vec<f64> = o.csv.lines().skip(1).map(|l| l.split(',').nth(21).expect("energy").parse().expect("number")).collect();
+    for w in energy.windows(2) {
+        assert!(w[1] <= w[0] * (1.0 + 1e-12), "energy rose from {} to {}", w[0], w[1]);
+    }
+    assert!(energy[energy.len() - 1] < 0.9 * energy[0], "2 % damping over 10 s removes energy: {energy:?}");
+}
