@@ -80,7 +80,13 @@ fn coriolis_forces_given_trig(b: divan::Bencher) {
     let (mut h0v, mut chv) = ([0.0; paper::DOF], [0.0; paper::DOF]);
     let trig = paper::Trig::new(&ZETA);
     b.bench_local(|| {
-        paper::coriolis_forces(black_box(&ZETA), black_box(&ZETA_DOT), black_box(&trig), &mut h0v, &mut chv);
+        paper::coriolis_forces(
+            black_box(&ZETA),
+            black_box(&ZETA_DOT),
+            black_box(&trig),
+            &mut h0v,
+            &mut chv,
+        );
         black_box((&h0v, &chv));
     });
 }

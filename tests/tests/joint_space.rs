@@ -192,7 +192,9 @@ fn fast_subsystem_frequencies_are_the_full_systems() {
 fn slow_manifold_balances_the_fast_equation() {
     let reduced = Reduced::new(1.5);
     let (theta, theta_dot) = ([0.3, 1.1], [0.4, -0.9]);
-    let sp = reduced.singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &theta_dot).expect("sp");
+    let sp = reduced
+        .singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &theta_dot)
+        .expect("sp");
     let td = SVector::<f64, 2>::from(theta_dot);
     let tau = SVector::<f64, 2>::new(2.0, -0.7);
     let z = sp.z_bar(&td, &tau).expect("N̄ff invertible");

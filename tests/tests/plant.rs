@@ -206,9 +206,28 @@ fn modal_damping_dissipates_energy() {
     let mut sc = scenario("scenarios/open-loop/free-vibration.toml");
     sc.damping = vec![0.02; 4];
     let o = simulate(&sc);
-    let energy: Vec<f64> = o.csv.lines().skip(1).map(|l| l.split(',').nth(21).expect("energy").parse().expect("number")).collect();
+    let energy: Vec<f64> = o
+        .csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            l.split(',')
+                .nth(21)
+                .expect("energy")
+                .parse()
+                .expect("number")
+        })
+        .collect();
     for w in energy.windows(2) {
-        assert!(w[1] <= w[0] * (1.0 + 1e-12), "energy rose from {} to {}", w[0], w[1]);
+        assert!(
+            w[1] <= w[0] * (1.0 + 1e-12),
+            "energy rose from {} to {}",
+            w[0],
+            w[1]
+        );
     }
-    assert!(energy[energy.len() - 1] < 0.9 * energy[0], "2 % damping over 10 s removes energy: {energy:?}");
+    assert!(
+        energy[energy.len() - 1] < 0.9 * energy[0],
+        "2 % damping over 10 s removes energy: {energy:?}"
+    );
 }
