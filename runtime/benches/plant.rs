@@ -59,3 +59,59 @@ fn cholesky_factor_solve(b: divan::Bencher) {
         x
     });
 }
+
+/// One step of the paper's composite controller (TDs, WRLSM, joint-space model, network, LQR
+/// with a warm-started Riccati re-solve every 25th step as in the paper scenarios).
+#[divan::bench(sample_count = 100, sample_size = 200)]
+fn controller_step(b: divan::Bencher) {
+    use flexarm::control::composite::{CompositeController, Measurement};
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
+    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let settings = scenario
+        .controller_settings::<2>(4)
+        .expect("valid")
+        .expect("closed loop");
+    let mut c = CompositeController::<Shen2023, 9, 6, 2, 4, 8>::new(settings, &[0.0; 9]);
+    let mut t = 0.0;
+    b.bench_local(|| {
+        t += 4e-4;
+        let meas = Measurement {
+            zeta: &ZETA,
+            zeta_dot: &ZETA_DOT,
+            zeta_ddot: None,
+        };
+        let mut tau = [0.0; 2];
+        c.step(black_box(t), &meas, &mut tau).expect("step");
+        tau
+    });
+}
+
+/// The closed-loop paper scenario (W-ANN, ΔM = 5) at its 2.5 kHz rate, without writing files.
+#[divan::bench(sample_count = 5)]
+fn closed_loop_paper_10s(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
+    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    b.bench(|| {
+        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(&scenario, &mut |_, _| {})
+            .expect("runs")
+            .summary
+            .evaluations
+    });
+}
+
+/// The same loop at 5 kHz (the real-time-factor target's rate).
+#[divan::bench(sample_count = 5)]
+fn closed_loop_paper_10s_at_5khz(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
+    let mut scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    scenario.control_rate = 5000.0;
+    scenario.samples = 50_000;
+    scenario.output_every = 50;
+    scenario.method = flexarm::integrator::Method::Rk4 { substeps: 1 };
+    b.bench(|| {
+        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(&scenario, &mut |_, _| {})
+            .expect("runs")
+            .summary
+            .evaluations
+    });
+}

@@ -193,11 +193,55 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         theta: &[f64; NR],
         theta_dot: &[f64; NR],
     ) -> Result<SingularPerturbation<NR, NF>, PlantError> {
-        let mut nu = [0.0; NV];
-        nu[..NR].copy_from_slice(theta);
-        let mut nu_dot = [0.0; NV];
-        nu_dot[..NR].copy_from_slice(theta_dot);
-        let (m, h) = self.mass_and_coriolis(ws, &nu, &nu_dot)?;
+        // Only the partial derivatives H̄rr and H̄fr need at q = q̇ = 0 are formed: ∂M*/∂θk in
+        // full and the rr block of ∂M*/∂q (half the work of all of H*).
+        let mut zeta = [0.0; N];
+        zeta[BASE..BASE + NR].copy_from_slice(theta);
+        let trig = M::trig(&zeta);
+        M::mass_matrix(&zeta, &trig, &mut ws.plant.m0, &mut ws.plant.cm);
+        M::mass_matrix_partials(&zeta, &trig, &mut ws.dm0, &mut ws.dcm);
+        let full = combine(&ws.plant.m0, &ws.plant.cm, self.payload);
+        let mbb: SMatrix<f64, BASE, BASE> = full.fixed_view::<BASE, BASE>(0, 0).into_owned();
+        let mbv: SMatrix<f64, BASE, NV> = full.fixed_view::<BASE, NV>(0, BASE).into_owned();
+        let mvv: SMatrix<f64, NV, NV> = full.fixed_view::<NV, NV>(BASE, BASE).into_owned();
+        let x = Cholesky::new(mbb)
+            .ok_or(PlantError::SingularMassMatrix)?
+            .solve(&mbv);
+        let m = symmetrised(mvv - mbv.transpose() * x);
+        let xr: SMatrix<f64, BASE, NR> = x.fixed_view::<BASE, NR>(0, 0).into_owned();
+        let mut d_joint = [SMatrix::<f64, NV, NV>::zeros(); NR];
+        for (k, dk) in d_joint.iter_mut().enumerate() {
+            let d = combine(&ws.dm0[BASE + k], &ws.dcm[BASE + k], self.payload);
+            let dbb: SMatrix<f64, BASE, BASE> = d.fixed_view::<BASE, BASE>(0, 0).into_owned();
+            let dbv: SMatrix<f64, BASE, NV> = d.fixed_view::<BASE, NV>(0, BASE).into_owned();
+            let cross = dbv.transpose() * x;
+            *dk = d.fixed_view::<NV, NV>(BASE, BASE) - cross - cross.transpose()
+                + x.transpose() * dbb * x;
+        }
+        let mut d_modal_rr = [SMatrix::<f64, NR, NR>::zeros(); NF];
+        for (i, di) in d_modal_rr.iter_mut().enumerate() {
+            let d = combine(&ws.dm0[BASE + NR + i], &ws.dcm[BASE + NR + i], self.payload);
+            let dbb: SMatrix<f64, BASE, BASE> = d.fixed_view::<BASE, BASE>(0, 0).into_owned();
+            let dbr: SMatrix<f64, BASE, NR> = d.fixed_view::<BASE, NR>(0, BASE).into_owned();
+            let cross = dbr.transpose() * xr;
+            *di = d.fixed_view::<NR, NR>(BASE, BASE) - cross - cross.transpose()
+                + xr.transpose() * dbb * xr;
+        }
+        let mut h = SMatrix::<f64, NV, NR>::zeros();
+        for i in 0..NV {
+            for j in 0..NR {
+                let mut sum = 0.0;
+                for k in 0..NR {
+                    let third = if i < NR {
+                        d_joint[i][(j, k)]
+                    } else {
+                        d_modal_rr[i - NR][(j, k)]
+                    };
+                    sum += 0.5 * (d_joint[k][(i, j)] + d_joint[j][(i, k)] - third) * theta_dot[k];
+                }
+                h[(i, j)] = sum;
+            }
+        }
         let n = Cholesky::new(m)
             .ok_or(PlantError::SingularMassMatrix)?
             .inverse();

@@ -2,6 +2,9 @@
 //! initial state and the open-loop torque input. Unknown keys and out-of-range values are
 //! errors naming the file, line and field.
 
+use crate::control::composite::{LqrSettings, Manifold, NetworkSettings};
+use crate::control::payload_estimator::{EstimatorSettings, Regression};
+use crate::control::ControllerSettings;
 use crate::input_file::{InputError, Source};
 use crate::integrator::Method;
 use crate::plant::Disturbance;
@@ -25,6 +28,95 @@ struct RawScenario {
     integrator: RawIntegrator,
     initial: Option<RawInitial>,
     input: Option<RawInput>,
+    controller: Option<RawController>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct RawController {
+    kind: RawControllerKind,
+    nominal_payload: f64,
+    lambda: Vec<f64>,
+    kv: Vec<f64>,
+    epsilon_m: Option<f64>,
+    boundary_layer: Option<f64>,
+    rates: Option<RawRates>,
+    td: Option<RawTd>,
+    estimator: Option<RawEstimator>,
+    network: Option<RawNetwork>,
+    lqr: Option<RawLqr>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+enum RawControllerKind {
+    Composite,
+    ComputedTorque,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+enum RawRates {
+    Td,
+    Measured,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct RawTd {
+    stage1_r: Vec<f64>,
+    stage1_h0: Vec<f64>,
+    stage2_r: Vec<f64>,
+    stage2_h0: Vec<f64>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+enum RawEstimatorKind {
+    Wrlsm,
+    Momentum,
+    Frozen,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct RawEstimator {
+    kind: RawEstimatorKind,
+    covariance: Option<f64>,
+    forgetting: Option<f64>,
+    every: Option<i64>,
+    range: Option<[f64; 2]>,
+    row_weights: Option<Vec<f64>>,
+    min_excitation: Option<f64>,
+    max_covariance: Option<f64>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct RawNetwork {
+    enabled: bool,
+    units: Option<i64>,
+    gamma: Option<f64>,
+    centre_range: Option<[f64; 2]>,
+    width_range: Option<[f64; 2]>,
+    seed: Option<u64>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+enum RawManifold {
+    Eq8,
+    Zero,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+struct RawLqr {
+    enabled: bool,
+    q: Option<Vec<f64>>,
+    r: Option<Vec<f64>>,
+    update_period: Option<f64>,
+    manifold: Option<RawManifold>,
 }
 
 #[derive(Deserialize)]
@@ -149,8 +241,9 @@ pub struct Scenario {
     pub zeta_dot: Vec<f64>,
     /// Replace the base velocities so that the initial momentum is zero.
     pub zero_momentum: bool,
-    /// Torque input.
+    /// Torque input (open loop; ignored when a controller is present).
     pub input: Input,
+    controller: Option<RawController>,
 }
 
 impl Scenario {
@@ -282,6 +375,12 @@ impl Scenario {
                 finite(&format!("{name}[{i}]"), x)?;
             }
         }
+        if raw.controller.is_some() && raw.input.is_some() {
+            return Err(src.error(
+                "input",
+                "a scenario has either an open-loop [input] or a [controller], not both",
+            ));
+        }
         let input = match raw.input.unwrap_or(RawInput::Zero) {
             RawInput::Zero => Input::Zero,
             RawInput::Constant { torque } => {
@@ -349,6 +448,7 @@ impl Scenario {
             zeta_dot,
             zero_momentum: initial.zero_momentum.unwrap_or(false),
             input,
+            controller: raw.controller,
         })
     }
 
@@ -359,6 +459,303 @@ impl Scenario {
             text: &self.text,
         }
         .error(field, message)
+    }
+
+    /// True when the scenario closes the loop with a controller.
+    pub fn is_closed_loop(&self) -> bool {
+        self.controller.is_some()
+    }
+
+    /// The controller settings for NR joints and `modes` modal coordinates, or None for an
+    /// open-loop scenario. Unset fields take the paper's values (MODEL.md §4).
+    pub fn controller_settings<const NR: usize>(
+        &self,
+        modes: usize,
+    ) -> Result<Option<ControllerSettings<NR>>, InputError> {
+        let Some(c) = &self.controller else {
+            return Ok(None);
+        };
+        let e = |field: &str, msg: String| self.error(field, msg);
+        let per_joint = |field: &str, v: &[f64], positive: bool| -> Result<[f64; NR], InputError> {
+            if v.len() != NR {
+                return Err(e(
+                    field,
+                    format!("needs {NR} values (one per joint), got {}", v.len()),
+                ));
+            }
+            for (i, &x) in v.iter().enumerate() {
+                if !x.is_finite() || (positive && x <= 0.0) || x < 0.0 {
+                    return Err(e(
+                        &format!("{field}[{i}]"),
+                        format!(
+                            "must be a finite number {} 0, got {x}",
+                            if positive { ">" } else { ">=" }
+                        ),
+                    ));
+                }
+            }
+            Ok(std::array::from_fn(|i| v[i]))
+        };
+        let scalar = |field: &str, v: f64, lo: f64, hi: f64| -> Result<f64, InputError> {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(v)
+            } else {
+                Err(e(field, format!("must be in [{lo}, {hi}], got {v}")))
+            }
+        };
+        let computed_torque = c.kind == RawControllerKind::ComputedTorque;
+        if computed_torque {
+            for (field, present) in [
+                ("controller.estimator", c.estimator.is_some()),
+                ("controller.network", c.network.is_some()),
+                ("controller.lqr", c.lqr.is_some()),
+                ("controller.epsilon_m", c.epsilon_m.is_some()),
+            ] {
+                if present {
+                    return Err(e(field, "not used by kind = \"computed-torque\" (nominal mass, no network, no LQR, no robust term); remove it".into()));
+                }
+            }
+        }
+        let nominal = scalar("controller.nominal_payload", c.nominal_payload, 0.0, 1e4)?;
+        let lambda = per_joint("controller.lambda", &c.lambda, true)?;
+        let kv = per_joint("controller.kv", &c.kv, true)?;
+        let epsilon_m = scalar(
+            "controller.epsilon_m",
+            c.epsilon_m
+                .unwrap_or(if computed_torque { 0.0 } else { 0.05 }),
+            0.0,
+            1e6,
+        )?;
+        let boundary_layer = scalar(
+            "controller.boundary_layer",
+            c.boundary_layer.unwrap_or(0.0),
+            0.0,
+            1e3,
+        )?;
+        let period = 1.0 / self.control_rate;
+        let td = match &c.td {
+            None => {
+                let paper = crate::tracking_differentiator::TdParamSet::<2>::paper();
+                if NR != 2 {
+                    return Err(e(
+                        "controller.td",
+                        format!("the paper's TD values are for 2 joints; give them for {NR}"),
+                    ));
+                }
+                std::array::from_fn(|i| paper.signals()[i])
+            }
+            Some(t) => {
+                let r1 = per_joint("controller.td.stage1_r", &t.stage1_r, true)?;
+                let h1 = per_joint("controller.td.stage1_h0", &t.stage1_h0, true)?;
+                let r2 = per_joint("controller.td.stage2_r", &t.stage2_r, true)?;
+                let h2 = per_joint("controller.td.stage2_h0", &t.stage2_h0, true)?;
+                let mut out = Vec::with_capacity(NR);
+                for i in 0..NR {
+                    let p = |r: f64, h: f64, field: &str| {
+                        crate::tracking_differentiator::TdParams::new(r, h)
+                            .map_err(|err| e(field, err.to_string()))
+                    };
+                    out.push(crate::tracking_differentiator::CascadeParams {
+                        stage1: p(r1[i], h1[i], "controller.td.stage1_r")?,
+                        stage2: p(r2[i], h2[i], "controller.td.stage2_r")?,
+                    });
+                }
+                std::array::from_fn(|i| out[i])
+            }
+        };
+        let estimator = match (&c.estimator, computed_torque) {
+            (None, _) | (_, true) => None,
+            (Some(est), false) => {
+                let kind = match est.kind {
+                    RawEstimatorKind::Frozen => None,
+                    RawEstimatorKind::Wrlsm => Some(Regression::EquationsOfMotion),
+                    RawEstimatorKind::Momentum => Some(Regression::Momentum),
+                };
+                match kind {
+                    None => None,
+                    Some(kind) => {
+                        let rows = if kind == Regression::Momentum {
+                            3
+                        } else {
+                            3 + NR + modes
+                        };
+                        let row_weights =
+                            est.row_weights.clone().unwrap_or_else(|| vec![1.0; rows]);
+                        if row_weights.len() != rows {
+                            return Err(e(
+                                "controller.estimator.row_weights",
+                                format!(
+                                    "needs {rows} weights (one per regression row), got {}",
+                                    row_weights.len()
+                                ),
+                            ));
+                        }
+                        if row_weights.iter().any(|w| !(w.is_finite() && *w >= 0.0)) {
+                            return Err(e(
+                                "controller.estimator.row_weights",
+                                "weights must be finite and >= 0".into(),
+                            ));
+                        }
+                        let range = est.range.unwrap_or([0.0, 100.0]);
+                        if !(range[0].is_finite()
+                            && range[1].is_finite()
+                            && 0.0 <= range[0]
+                            && range[0] < range[1])
+                        {
+                            return Err(e(
+                                "controller.estimator.range",
+                                format!("must be [min, max] with 0 <= min < max, got {range:?}"),
+                            ));
+                        }
+                        let every = est.every.unwrap_or(1);
+                        if !(1..=1_000_000).contains(&every) {
+                            return Err(e(
+                                "controller.estimator.every",
+                                format!("must be an integer >= 1, got {every}"),
+                            ));
+                        }
+                        Some((
+                            kind,
+                            EstimatorSettings {
+                                initial: nominal,
+                                covariance: scalar(
+                                    "controller.estimator.covariance",
+                                    est.covariance.unwrap_or(2000.0),
+                                    1e-12,
+                                    1e12,
+                                )?,
+                                forgetting: scalar(
+                                    "controller.estimator.forgetting",
+                                    est.forgetting.unwrap_or(1.0),
+                                    0.5,
+                                    1.0,
+                                )?,
+                                row_weights,
+                                min_excitation: scalar(
+                                    "controller.estimator.min_excitation",
+                                    est.min_excitation.unwrap_or(1e-12),
+                                    0.0,
+                                    1e6,
+                                )?,
+                                max_covariance: scalar(
+                                    "controller.estimator.max_covariance",
+                                    est.max_covariance.unwrap_or(1e8),
+                                    1e-12,
+                                    1e15,
+                                )?,
+                                range: (range[0], range[1]),
+                            },
+                            every as usize,
+                        ))
+                    }
+                }
+            }
+        };
+        let (estimator, estimator_every) = match estimator {
+            Some((k, s, every)) => (Some((k, s)), every),
+            None => (None, 1),
+        };
+        let network = match (&c.network, computed_torque) {
+            (Some(n), false) if n.enabled => {
+                let units = n.units.unwrap_or(25);
+                if !(1..=10_000).contains(&units) {
+                    return Err(e(
+                        "controller.network.units",
+                        format!("must be an integer from 1 to 10000, got {units}"),
+                    ));
+                }
+                let range = |field: &str,
+                             r: Option<[f64; 2]>,
+                             positive: bool|
+                 -> Result<(f64, f64), InputError> {
+                    let r = r.unwrap_or([0.0, 0.1]);
+                    if r[0].is_finite()
+                        && r[1].is_finite()
+                        && r[0] < r[1]
+                        && (!positive || r[0] >= 0.0)
+                    {
+                        Ok((r[0], r[1]))
+                    } else {
+                        Err(e(
+                            field,
+                            format!(
+                                "must be [low, high] with low < high{}, got {r:?}",
+                                if positive { " and low >= 0" } else { "" }
+                            ),
+                        ))
+                    }
+                };
+                Some(NetworkSettings {
+                    units: units as usize,
+                    gamma: scalar(
+                        "controller.network.gamma",
+                        n.gamma.unwrap_or(10.0),
+                        0.0,
+                        1e9,
+                    )?,
+                    centre_range: range("controller.network.centre_range", n.centre_range, false)?,
+                    width_range: range("controller.network.width_range", n.width_range, true)?,
+                    seed: n.seed.unwrap_or(1),
+                })
+            }
+            _ => None,
+        };
+        let lqr = match (&c.lqr, computed_torque) {
+            (Some(l), false) if l.enabled => {
+                let nx = 2 * modes;
+                let q = l.q.clone().unwrap_or_else(|| {
+                    std::iter::once(100.0)
+                        .chain(std::iter::repeat(10.0))
+                        .take(nx)
+                        .collect()
+                });
+                let r = l.r.clone().unwrap_or_else(|| {
+                    std::iter::once(100.0)
+                        .chain(std::iter::repeat(10.0))
+                        .take(NR)
+                        .collect()
+                });
+                if q.len() != nx || q.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
+                    return Err(e("controller.lqr.q", format!("needs {nx} finite values >= 0 (the diagonal of Q for L = [z − z̄; μż]), got {q:?}")));
+                }
+                if r.len() != NR || r.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
+                    return Err(e(
+                        "controller.lqr.r",
+                        format!("needs {NR} finite values > 0 (the diagonal of R), got {r:?}"),
+                    ));
+                }
+                let update_period = scalar(
+                    "controller.lqr.update_period",
+                    l.update_period.unwrap_or(period),
+                    period * 0.999,
+                    1e6,
+                )?;
+                Some(LqrSettings {
+                    q,
+                    r,
+                    update_every: ((update_period / period).round() as usize).max(1),
+                    manifold: match l.manifold.unwrap_or(RawManifold::Eq8) {
+                        RawManifold::Eq8 => Manifold::Equation8,
+                        RawManifold::Zero => Manifold::Zero,
+                    },
+                })
+            }
+            _ => None,
+        };
+        Ok(Some(ControllerSettings {
+            lambda,
+            kv,
+            epsilon_m,
+            boundary_layer,
+            nominal_payload: nominal,
+            estimator,
+            estimator_every,
+            network,
+            lqr,
+            measured_rates: c.rates.unwrap_or(RawRates::Td) == RawRates::Measured,
+            td,
+            period,
+        }))
     }
 
     /// Checks the vector lengths against a model with `dof` coordinates, `joints` joints and

@@ -66,8 +66,10 @@ pub struct Summary {
     pub energy_initial: f64,
     /// T + V at the end (J).
     pub energy_final: f64,
-    /// Largest |E − E(0)| / |E(0)| over the rows (a conservation check when τ = 0, ξ = 0, D = 0).
-    pub max_relative_energy_change: f64,
+    /// Largest |E − E(0)| over the rows (J): a conservation check when τ = 0, ξ = 0, D = 0.
+    pub max_abs_energy_change: f64,
+    /// Largest |τᵢ| applied (N·m).
+    pub max_abs_tau: Vec<f64>,
     /// Final ζ.
     pub final_zeta: Vec<f64>,
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
@@ -102,9 +104,61 @@ pub fn zero_momentum<M: GeneratedModel<N>, const N: usize>(
     Some(())
 }
 
-/// Runs a scenario on model `M`.
+/// Chooses the joint torques at each sample and adds columns to the trajectory.
+pub trait Driver<const N: usize> {
+    /// Torques for the period starting at sample `k` (time `t`), from the state `y`.
+    fn torques(&mut self, k: usize, t: f64, y: &State<N>, tau: &mut [f64]) -> Result<(), SimError>;
+    /// Extra CSV column names, each with a leading comma.
+    fn columns(&self) -> String {
+        String::new()
+    }
+    /// Extra CSV values of the last sample, each with a leading comma.
+    fn values(&mut self, _t: f64, _y: &State<N>, _out: &mut String) -> Result<(), SimError> {
+        Ok(())
+    }
+}
+
+/// The scenario's open-loop input.
+struct OpenLoop<'a>(&'a crate::scenario::Input);
+
+impl<const N: usize> Driver<N> for OpenLoop<'_> {
+    fn torques(
+        &mut self,
+        _k: usize,
+        t: f64,
+        _y: &State<N>,
+        tau: &mut [f64],
+    ) -> Result<(), SimError> {
+        self.0.torque(t, tau);
+        Ok(())
+    }
+}
+
+/// Runs an open-loop scenario on model `M`.
 pub fn run<M: GeneratedModel<N>, const N: usize>(
     sc: &Scenario,
+    progress: Progress,
+) -> Result<Outcome, SimError> {
+    if sc.is_closed_loop() {
+        return Err(sc
+            .error(
+                "controller",
+                format!(
+                    "closed-loop control is available for 2-joint models (shen2023), not {}",
+                    M::NAME
+                ),
+            )
+            .into());
+    }
+    let plant = Plant::<M, N>::new(sc.payload, &sc.damping, sc.disturbance);
+    run_with(sc, &plant, &mut OpenLoop(&sc.input), progress)
+}
+
+/// Runs a scenario with any driver on an existing plant.
+pub fn run_with<M: GeneratedModel<N>, const N: usize>(
+    sc: &Scenario,
+    plant: &Plant<M, N>,
+    driver: &mut dyn Driver<N>,
     progress: Progress,
 ) -> Result<Outcome, SimError> {
     let start = std::time::Instant::now();
@@ -120,26 +174,16 @@ pub fn run<M: GeneratedModel<N>, const N: usize>(
             .into());
     }
     let modes = M::STIFFNESS.iter().filter(|&&k| k > 0.0).count();
-    let plant = Plant::<M, N>::new(sc.payload, &sc.damping, sc.disturbance);
     let joints = plant.joint_count();
     sc.check_model(N, joints, modes, &M::COORDINATES)?;
-    let mut y = State::<N>::zero();
-    if !sc.zeta.is_empty() {
-        y.zeta.copy_from_slice(&sc.zeta);
-    }
-    if !sc.zeta_dot.is_empty() {
-        y.zeta_dot.copy_from_slice(&sc.zeta_dot);
-    }
-    if sc.zero_momentum && zero_momentum::<M, N>(&y.zeta, &mut y.zeta_dot, sc.payload).is_none() {
-        return Err(SimError::Failed {
-            time: 0.0,
-            message: "the base block of the mass matrix is singular".into(),
-        });
-    }
+    let mut y = initial_state::<M, N>(sc)?;
     let mut ws = PlantWorkspace::<N>::default();
     let mut integrator = Integrator::<N>::new(sc.method);
     let mut tau = vec![0.0; joints];
     let mut csv = header(&M::COORDINATES, joints);
+    csv.pop();
+    csv.push_str(&driver.columns());
+    csv.push('\n');
     let mut summary = Summary {
         scenario: sc.file.clone(),
         model: M::NAME.to_string(),
@@ -155,7 +199,8 @@ pub fn run<M: GeneratedModel<N>, const N: usize>(
         max_abs_l0: 0.0,
         energy_initial: plant.energy(&mut ws, &y.zeta, &y.zeta_dot),
         energy_final: 0.0,
-        max_relative_energy_change: 0.0,
+        max_abs_energy_change: 0.0,
+        max_abs_tau: vec![0.0; joints],
         final_zeta: vec![],
         wall_s: 0.0,
     };
@@ -173,9 +218,21 @@ pub fn run<M: GeneratedModel<N>, const N: usize>(
                 message: format!("{name} is not finite (the state diverged)"),
             });
         }
-        sc.input.torque(t, &mut tau);
+        driver.torques(k, t, &y, &mut tau)?;
+        if let Some(j) = tau.iter().position(|x| !x.is_finite()) {
+            return Err(SimError::Failed {
+                time: t,
+                message: format!("the controller's torque tau{} is not finite", j + 1),
+            });
+        }
+        for (m, x) in summary.max_abs_tau.iter_mut().zip(&tau) {
+            *m = m.max(x.abs());
+        }
         if k % sc.output_every == 0 || k == sc.samples {
-            record::<M, N>(&plant, &mut ws, t, &y, &tau, &mut csv, &mut summary);
+            record::<M, N>(plant, &mut ws, t, &y, &tau, &mut csv, &mut summary);
+            csv.pop();
+            driver.values(t, &y, &mut csv)?;
+            csv.push('\n');
         }
         if k == sc.samples {
             break;
@@ -211,6 +268,26 @@ pub fn run<M: GeneratedModel<N>, const N: usize>(
     summary.rejected_steps = integrator.stats.rejected;
     summary.wall_s = start.elapsed().as_secs_f64();
     Ok(Outcome { csv, summary })
+}
+
+/// The scenario's initial state, with zero momentum imposed if asked.
+fn initial_state<M: GeneratedModel<N>, const N: usize>(
+    sc: &Scenario,
+) -> Result<State<N>, SimError> {
+    let mut y = State::<N>::zero();
+    if !sc.zeta.is_empty() {
+        y.zeta.copy_from_slice(&sc.zeta);
+    }
+    if !sc.zeta_dot.is_empty() {
+        y.zeta_dot.copy_from_slice(&sc.zeta_dot);
+    }
+    if sc.zero_momentum && zero_momentum::<M, N>(&y.zeta, &mut y.zeta_dot, sc.payload).is_none() {
+        return Err(SimError::Failed {
+            time: 0.0,
+            message: "the base block of the mass matrix is singular".into(),
+        });
+    }
+    Ok(y)
 }
 
 fn describe(m: Method) -> String {
@@ -252,9 +329,8 @@ fn record<M: GeneratedModel<N>, const N: usize>(
     summary.max_abs_px = summary.max_abs_px.max(px.abs());
     summary.max_abs_py = summary.max_abs_py.max(py.abs());
     summary.max_abs_l0 = summary.max_abs_l0.max(l0.abs());
-    let change = (energy - summary.energy_initial).abs()
-        / summary.energy_initial.abs().max(f64::MIN_POSITIVE);
-    summary.max_relative_energy_change = summary.max_relative_energy_change.max(change);
+    let change = (energy - summary.energy_initial).abs();
+    summary.max_abs_energy_change = summary.max_abs_energy_change.max(change);
     summary.rows += 1;
     let _ = write!(csv, "{t:?}");
     for v in y
@@ -291,4 +367,25 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
         std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
     }
     Ok(())
+}
+
+/// Runs any scenario on the built-in model it names: open loop on every model, closed loop
+/// on the paper model (2 joints, 4 modes).
+pub fn run_scenario(sc: &Scenario, progress: Progress) -> Result<Outcome, SimError> {
+    use crate::models::{self, Shen2023};
+    if sc.is_closed_loop() && sc.model == "shen2023" {
+        return crate::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(sc, progress);
+    }
+    crate::with_model!(sc.model.as_str(), |M, N| run::<M, N>(sc, progress)).unwrap_or_else(|| {
+        Err(sc
+            .error(
+                "model",
+                format!(
+                    "unknown model {:?}; allowed: {}",
+                    sc.model,
+                    models::NAMES.join(", ")
+                ),
+            )
+            .into())
+    })
 }

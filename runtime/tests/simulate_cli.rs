@@ -199,3 +199,36 @@ fn diverging_run_fails_without_writing() {
     );
     assert!(!out.join("trajectory.csv").exists() && !out.join("summary.json").exists());
 }
+
+#[test]
+fn closed_loop_scenario_through_the_binary() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+    )
+    .expect("paper scenario")
+    .replace("duration = 10.0", "duration = 0.2");
+    let sc = scenario(dir.path(), &text);
+    let out = dir.path().join("out");
+    let o = flexarm(&["simulate", &sc, "--out", out.to_str().expect("utf-8")]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).expect("trajectory.csv");
+    let header = csv.lines().next().expect("header");
+    assert!(
+        header.contains(",m_hat,") && header.ends_with("tau_fast2"),
+        "{header}"
+    );
+    assert_eq!(csv.lines().count(), 1 + 21);
+}
+
+#[test]
+fn open_loop_input_and_controller_are_exclusive() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+    )
+    .expect("paper scenario");
+    rejected(
+        &format!("{text}\n[input]\nkind = \"zero\"\n"),
+        &["input", "not both"],
+    );
+}

@@ -203,3 +203,36 @@ fn slow_manifold_balances_the_fast_equation() {
     assert!((lhs - rhs).abs().max() < 1e-12 * rhs.abs().max());
     assert!(z.abs().max() > 0.0);
 }
+
+/// The slow/fast pieces (formed from selected partial derivatives) equal the blocks of the
+/// full M*, H* at q = q̇ = 0.
+#[test]
+fn singular_perturbation_blocks_match_the_full_reduced_model() {
+    let reduced = Reduced::new(6.0);
+    let mut ws = JointSpaceWorkspace::default();
+    let (theta, theta_dot) = ([0.7, -1.2], [0.9, -0.4]);
+    let sp = reduced
+        .singular_perturbation(&mut ws, &theta, &theta_dot)
+        .expect("sp");
+    let nu = [theta[0], theta[1], 0.0, 0.0, 0.0, 0.0];
+    let nu_dot = [theta_dot[0], theta_dot[1], 0.0, 0.0, 0.0, 0.0];
+    let (m, h) = reduced
+        .mass_and_coriolis(&mut ws, &nu, &nu_dot)
+        .expect("reduced");
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * m.abs().max();
+    for i in 0..2 {
+        for j in 0..2 {
+            assert!(close(sp.m_rr[(i, j)], m[(i, j)]) && close(sp.h_rr[(i, j)], h[(i, j)]));
+        }
+    }
+    for i in 0..4 {
+        for j in 0..2 {
+            assert!(
+                close(sp.h_fr[(i, j)], h[(2 + i, j)]),
+                "H̄fr[{i}][{j}]: {} vs {}",
+                sp.h_fr[(i, j)],
+                h[(2 + i, j)]
+            );
+        }
+    }
+}

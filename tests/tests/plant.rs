@@ -41,9 +41,9 @@ fn energy_is_conserved_in_free_vibration() {
     assert!(sc.zero_momentum && matches!(sc.input, flexarm::scenario::Input::Zero));
     let s = simulate(&sc).summary;
     assert!(
-        s.max_relative_energy_change < 1e-9,
+        s.max_abs_energy_change < 1e-9 * s.energy_initial,
         "energy drift {:e}",
-        s.max_relative_energy_change
+        s.max_abs_energy_change / s.energy_initial
     );
     assert!(
         s.max_abs_px < 1e-9 && s.max_abs_py < 1e-9 && s.max_abs_l0 < 1e-9,
@@ -135,7 +135,9 @@ fn every_shipped_scenario_keeps_the_momentum_zero() {
     assert!(files.len() >= 2, "{files:?}");
     for f in files {
         let sc = Scenario::from_file(&f).unwrap_or_else(|e| panic!("{e}"));
-        let s = simulate(&sc).summary;
+        let s = flexarm::simulate::run_scenario(&sc, &mut |_, _| {})
+            .unwrap_or_else(|e| panic!("{e}"))
+            .summary;
         assert!(
             s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
             "{}: {s:?}",

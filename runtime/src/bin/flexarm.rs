@@ -70,33 +70,18 @@ fn simulate(path: &std::path::Path, out: &std::path::Path) -> ExitCode {
         indicatif::ProgressBar::hidden()
     };
     let mut progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let result = with_model!(scenario.model.as_str(), |M, N| simulate::run::<M, N>(
-        &scenario,
-        &mut progress
-    ));
+    let result = simulate::run_scenario(&scenario, &mut progress);
     bar.finish_and_clear();
     let outcome = match result {
-        None => {
-            let e = scenario.error(
-                "model",
-                format!(
-                    "unknown model {:?}; allowed: {}",
-                    scenario.model,
-                    models::NAMES.join(", ")
-                ),
-            );
+        Err(SimError::Input(e)) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
-        Some(Err(SimError::Input(e))) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-        Some(Err(e)) => {
+        Err(e) => {
             eprintln!("error: {}: {e}", path.display());
             return ExitCode::from(1);
         }
-        Some(Ok(o)) => o,
+        Ok(o) => o,
     };
     if let Err(e) = simulate::write_outputs(out, &outcome) {
         eprintln!("error: {e}");

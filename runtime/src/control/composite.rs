@@ -1,0 +1,394 @@
+//! The composite controller τ = τ̄ + τ_f of the paper's eq. 7: the slow law of eq. 35 on the
+//! joint-space model at the estimated payload, an RBF network with a robust term, and an LQR
+//! on the fast subsystem (eqs. 43–45, errata applied), re-solved as the configuration moves.
+//!
+//! It sees only what a real controller has: measured ζ (and measured ζ̇ when the scenario
+//! models rate sensors) and the time; rates and accelerations otherwise come from cascaded
+//! tracking differentiators.
+
+use super::payload_estimator::{
+    regression_rows, EstimatorSettings, PayloadEstimator, Regression, RegressionBuffers,
+};
+use super::rbf_network::{RbfLayout, RbfNetwork};
+use super::reference::paper_path;
+use crate::joint_space::{JointSpaceModel, JointSpaceWorkspace, SingularPerturbation};
+use crate::model::GeneratedModel;
+use crate::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
+use crate::tracking_differentiator::{CascadeParams, CascadedTd};
+use nalgebra::{SMatrix, SVector};
+
+/// Network settings (eqs. 32–37).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetworkSettings {
+    /// Gaussian units.
+    pub units: usize,
+    /// Learning rate γ0.
+    pub gamma: f64,
+    /// Interval of the centres' coordinates.
+    pub centre_range: (f64, f64),
+    /// Interval of the widths.
+    pub width_range: (f64, f64),
+    /// Seed of the centres and widths.
+    pub seed: u64,
+}
+
+/// Where the fast controller takes the slow manifold from.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Manifold {
+    /// z̄ of eq. 8 (with ξ unknown to the controller, taken as 0).
+    Equation8,
+    /// z̄ = 0.
+    Zero,
+}
+
+/// LQR settings (eqs. 43–45).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LqrSettings {
+    /// Diagonal of Q (2·NF entries).
+    pub q: Vec<f64>,
+    /// Diagonal of R (NR entries).
+    pub r: Vec<f64>,
+    /// Controller samples between re-solves of the Riccati equation (gain scheduling).
+    pub update_every: usize,
+    /// Slow manifold used in L = [z − z̄; μż].
+    pub manifold: Manifold,
+}
+
+/// Immutable settings of the composite controller.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerSettings<const NR: usize> {
+    /// Λ of s = ė + Λe (eq. 20).
+    pub lambda: [f64; NR],
+    /// Kv (eq. 35).
+    pub kv: [f64; NR],
+    /// εM of the robust term (eq. 36).
+    pub epsilon_m: f64,
+    /// Boundary layer Φ: τv = εM sat(s/Φ); 0 gives the paper's sgn(s).
+    pub boundary_layer: f64,
+    /// Payload mass the model starts from (and stays at without an estimator).
+    pub nominal_payload: f64,
+    /// The payload estimator (None: the estimate stays at the nominal mass, the paper's ANN).
+    pub estimator: Option<(Regression, EstimatorSettings)>,
+    /// Controller samples between estimator updates.
+    pub estimator_every: usize,
+    /// The RBF network (None: f̂ = 0).
+    pub network: Option<NetworkSettings>,
+    /// The fast controller (None: τ_f = 0).
+    pub lqr: Option<LqrSettings>,
+    /// Rates from sensors instead of the tracking differentiators.
+    pub measured_rates: bool,
+    /// Tracking-differentiator stages for the joint angles, per joint; the other coordinates
+    /// (base pose, modal coordinates) use joint 1's.
+    pub td: [CascadeParams; NR],
+    /// Control period (s).
+    pub period: f64,
+}
+
+/// What one control step reports (for trajectory.csv).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Diagnostics<const NR: usize> {
+    /// θd.
+    pub theta_d: [f64; NR],
+    /// e = θ − θd.
+    pub e: [f64; NR],
+    /// s = ė + Λe.
+    pub s: [f64; NR],
+    /// m̂.
+    pub m_hat: f64,
+    /// f̂ of the network.
+    pub f_hat: [f64; NR],
+    /// θ̇r = θ̇d − Λe.
+    pub theta_dot_r: [f64; NR],
+    /// θ̈r = θ̈d − Λė.
+    pub theta_ddot_r: [f64; NR],
+    /// τ̄.
+    pub tau_slow: [f64; NR],
+    /// τ_f.
+    pub tau_fast: [f64; NR],
+}
+
+/// Why a control step failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ControlError {
+    /// The joint-space model could not be formed (singular inertia).
+    #[error("the joint-space model is singular at the measured state")]
+    Model,
+    /// The fast subsystem's Riccati equation failed.
+    #[error("LQR gain: {0}")]
+    Riccati(#[from] RiccatiError),
+}
+
+/// Measurements available to the controller at a sample instant.
+pub struct Measurement<'a, const N: usize> {
+    /// ζ from encoders, base navigation and strain gauges.
+    pub zeta: &'a [f64; N],
+    /// ζ̇ from rate sensors (used when the settings say so).
+    pub zeta_dot: &'a [f64; N],
+    /// ζ̈ when a test supplies exact accelerations; None in every scenario.
+    pub zeta_ddot: Option<&'a [f64; N]>,
+}
+
+/// The composite controller for a free-floating model with N = 3 + NR + NF coordinates and a
+/// fast state of NX = 2·NF.
+pub struct CompositeController<
+    M,
+    const N: usize,
+    const NV: usize,
+    const NR: usize,
+    const NF: usize,
+    const NX: usize,
+> {
+    settings: ControllerSettings<NR>,
+    tds: Vec<CascadedTd>,
+    estimator: Option<(Regression, PayloadEstimator)>,
+    network: Option<RbfNetwork<3, NR>>,
+    gain: Option<CareSolution<NX, NR>>,
+    ws: JointSpaceWorkspace<N>,
+    buffers: RegressionBuffers<N>,
+    tick: usize,
+    last_tau: [f64; NR],
+    _model: std::marker::PhantomData<M>,
+}
+
+impl<
+        M: GeneratedModel<N>,
+        const N: usize,
+        const NV: usize,
+        const NR: usize,
+        const NF: usize,
+        const NX: usize,
+    > CompositeController<M, N, NV, NR, NF, NX>
+{
+    /// A controller at rest at ζ(0) (the differentiators start at the first measurement).
+    pub fn new(settings: ControllerSettings<NR>, zeta0: &[f64; N]) -> Self {
+        assert!(
+            NX == 2 * NF && N == 3 + NV && NV == NR + NF,
+            "controller dimensions"
+        );
+        let joint = |i: usize| 3 + i;
+        let tds = (0..N)
+            .map(|i| {
+                let k = if (joint(0)..joint(NR)).contains(&i) {
+                    i - 3
+                } else {
+                    0
+                };
+                let mut td = CascadedTd::new(settings.td[k], settings.period)
+                    .expect("TD parameters validated by the scenario");
+                td.reset(zeta0[i], 0.0, 0.0);
+                td
+            })
+            .collect();
+        let estimator = settings
+            .estimator
+            .clone()
+            .map(|(kind, s)| (kind, PayloadEstimator::new(s)));
+        let network = settings.network.as_ref().map(|n| {
+            RbfNetwork::new(
+                RbfLayout::seeded(n.units, n.centre_range, n.width_range, n.seed),
+                n.gamma,
+            )
+        });
+        CompositeController {
+            settings,
+            tds,
+            estimator,
+            network,
+            gain: None,
+            ws: JointSpaceWorkspace::default(),
+            buffers: RegressionBuffers::default(),
+            tick: 0,
+            last_tau: [0.0; NR],
+            _model: std::marker::PhantomData,
+        }
+    }
+
+    /// Current payload estimate.
+    pub fn payload_estimate(&self) -> f64 {
+        match &self.estimator {
+            Some((_, e)) => e.estimate,
+            None => self.settings.nominal_payload,
+        }
+    }
+
+    /// One sample: measurements at time `t` in, joint torques for the next period out.
+    pub fn step(
+        &mut self,
+        t: f64,
+        meas: &Measurement<N>,
+        tau: &mut [f64; NR],
+    ) -> Result<Diagnostics<NR>, ControlError> {
+        let s = &self.settings;
+        // Rates and accelerations.
+        let mut rate = [0.0; N];
+        let mut acc = [0.0; N];
+        for i in 0..N {
+            let (_, r, a) = self.tds[i].update(meas.zeta[i]);
+            rate[i] = if s.measured_rates {
+                meas.zeta_dot[i]
+            } else {
+                r
+            };
+            acc[i] = a;
+        }
+        if let Some(exact) = meas.zeta_ddot {
+            acc = *exact;
+        }
+        // Payload estimate from the torque applied over the last period.
+        if self.tick.is_multiple_of(s.estimator_every) {
+            if let Some((kind, est)) = &mut self.estimator {
+                regress::<M, N, NR>(
+                    *kind,
+                    est,
+                    &mut self.buffers,
+                    meas.zeta,
+                    &rate,
+                    &acc,
+                    &self.last_tau,
+                );
+            }
+        }
+        let m_hat = match &self.estimator {
+            Some((_, e)) => e.estimate,
+            None => s.nominal_payload,
+        };
+        // Slow law, eq. 35.
+        let (theta_d, theta_dot_d, theta_ddot_d) = desired::<NR>(t);
+        let mut d = Diagnostics::<NR> {
+            theta_d,
+            m_hat,
+            ..Default::default()
+        };
+        let mut theta = [0.0; NR];
+        let mut theta_dot = [0.0; NR];
+        for i in 0..NR {
+            theta[i] = meas.zeta[3 + i];
+            theta_dot[i] = rate[3 + i];
+            d.e[i] = theta[i] - theta_d[i];
+            let e_dot = theta_dot[i] - theta_dot_d[i];
+            d.s[i] = e_dot + s.lambda[i] * d.e[i];
+            d.theta_dot_r[i] = theta_dot_d[i] - s.lambda[i] * d.e[i];
+            d.theta_ddot_r[i] = theta_ddot_d[i] - s.lambda[i] * e_dot;
+        }
+        let model = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat);
+        let sp = model
+            .singular_perturbation(&mut self.ws, &theta, &theta_dot)
+            .map_err(|_| ControlError::Model)?;
+        if let Some(net) = &mut self.network {
+            // Network input x = (θ0, θ1, θ2), measured (eq. 32).
+            let x = [meas.zeta[2], meas.zeta[3], meas.zeta[4]];
+            let f = net.output(&x);
+            d.f_hat.copy_from_slice(&f);
+            net.adapt(&d.s, s.period);
+        }
+        let tdr = SVector::<f64, NR>::from(d.theta_dot_r);
+        let tddr = SVector::<f64, NR>::from(d.theta_ddot_r);
+        let model_torque = sp.m_rr * tddr + sp.h_rr * tdr;
+        for i in 0..NR {
+            let robust = if s.boundary_layer > 0.0 {
+                s.epsilon_m * (d.s[i] / s.boundary_layer).clamp(-1.0, 1.0)
+            } else {
+                s.epsilon_m * sgn(d.s[i])
+            };
+            d.tau_slow[i] = model_torque[i] + d.f_hat[i] - s.kv[i] * d.s[i] - robust;
+        }
+        // Fast law, eq. 45 (errata): τ_f = −K L, L = [z − z̄; μ ż], z = q/μ².
+        if let Some(lqr) = &s.lqr {
+            if self.gain.is_none() || self.tick.is_multiple_of(lqr.update_every) {
+                self.gain = Some(lqr_gain(&sp, lqr, self.gain.as_ref())?);
+            }
+            let gain = self.gain.as_ref().expect("gain computed above");
+            let mu2 = sp.mu * sp.mu;
+            let z_bar = match lqr.manifold {
+                Manifold::Equation8 => sp
+                    .z_bar(&SVector::from(theta_dot), &SVector::from(d.tau_slow))
+                    .ok_or(ControlError::Model)?,
+                Manifold::Zero => SVector::<f64, NF>::zeros(),
+            };
+            let mut l = SVector::<f64, NX>::zeros();
+            for j in 0..NF {
+                l[j] = meas.zeta[3 + NR + j] / mu2 - z_bar[j];
+                l[NF + j] = sp.mu * rate[3 + NR + j] / mu2;
+            }
+            let tf = -(gain.k * l);
+            d.tau_fast.copy_from_slice(tf.as_slice());
+        }
+        for (t, (slow, fast)) in tau.iter_mut().zip(d.tau_slow.iter().zip(&d.tau_fast)) {
+            *t = slow + fast;
+        }
+        self.last_tau = *tau;
+        self.tick += 1;
+        Ok(d)
+    }
+}
+
+impl<const NR: usize> Default for Diagnostics<NR> {
+    fn default() -> Self {
+        let z = [0.0; NR];
+        Diagnostics {
+            theta_d: z,
+            e: z,
+            s: z,
+            m_hat: 0.0,
+            f_hat: z,
+            theta_dot_r: z,
+            theta_ddot_r: z,
+            tau_slow: z,
+            tau_fast: z,
+        }
+    }
+}
+
+fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+fn desired<const NR: usize>(t: f64) -> ([f64; NR], [f64; NR], [f64; NR]) {
+    let (p, v, a) = paper_path(t);
+    let mut out = ([0.0; NR], [0.0; NR], [0.0; NR]);
+    let n = NR.min(2);
+    out.0[..n].copy_from_slice(&p[..n]);
+    out.1[..n].copy_from_slice(&v[..n]);
+    out.2[..n].copy_from_slice(&a[..n]);
+    out
+}
+
+/// One estimator update from the regression of `kind`, with the torque held over the last period.
+#[allow(clippy::too_many_arguments)]
+fn regress<M: GeneratedModel<N>, const N: usize, const NR: usize>(
+    kind: Regression,
+    est: &mut PayloadEstimator,
+    b: &mut RegressionBuffers<N>,
+    zeta: &[f64; N],
+    rate: &[f64; N],
+    acc: &[f64; N],
+    tau: &[f64; NR],
+) {
+    let mut q = [0.0; N];
+    q[3..3 + NR].copy_from_slice(tau);
+    let (mut phi, mut eta) = ([0.0; N], [0.0; N]);
+    let rows = regression_rows::<M, N>(kind, b, zeta, rate, acc, &q, &mut phi, &mut eta);
+    est.update(&phi[..rows], &eta[..rows]);
+}
+
+fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
+    sp: &SingularPerturbation<NR, NF>,
+    lqr: &LqrSettings,
+    previous: Option<&CareSolution<NX, NR>>,
+) -> Result<CareSolution<NX, NR>, RiccatiError> {
+    let (a, b) = sp.fast_system();
+    let a = SMatrix::<f64, NX, NX>::from_fn(|i, j| a[(i, j)]);
+    let b = SMatrix::<f64, NX, NR>::from_fn(|i, j| b[(i, j)]);
+    let q = SMatrix::<f64, NX, NX>::from_fn(|i, j| if i == j { lqr.q[i] } else { 0.0 });
+    let r = SMatrix::<f64, NR, NR>::from_fn(|i, j| if i == j { lqr.r[i] } else { 0.0 });
+    match previous {
+        Some(p) => solve_care_warm(&a, &b, &q, &r, p).or_else(|_| solve_care(&a, &b, &q, &r)),
+        None => solve_care(&a, &b, &q, &r),
+    }
+}
