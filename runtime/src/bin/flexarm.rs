@@ -46,6 +46,19 @@ enum Command {
         )]
         zeta_dot: Vec<f64>,
     },
+    /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved):
+    /// per-run outputs, DIR/summary.json and DIR/report.md.
+    Reproduce {
+        /// Output directory.
+        #[arg(long, default_value = "results")]
+        out: PathBuf,
+        /// Directory holding the profile directories.
+        #[arg(long, default_value = "scenarios")]
+        scenarios: PathBuf,
+        /// Cap every run's simulated duration (s), for quick looks.
+        #[arg(long)]
+        duration: Option<f64>,
+    },
     /// Simulate a scenario file; writes DIR/trajectory.csv and DIR/summary.json.
     Simulate {
         /// Scenario file (TOML), e.g. scenarios/open-loop/sinusoid.toml.
@@ -101,10 +114,49 @@ fn simulate(path: &std::path::Path, out: &std::path::Path) -> ExitCode {
     ExitCode::SUCCESS
 }
 
+fn reproduce(
+    scenarios: &std::path::Path,
+    out: &std::path::Path,
+    duration: Option<f64>,
+) -> ExitCode {
+    if let Some(d) = duration {
+        if !(d.is_finite() && d > 0.0) {
+            eprintln!("error: --duration: must be a time in s > 0, got {d}");
+            return ExitCode::from(2);
+        }
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let start = std::time::Instant::now();
+    match flexarm::reproduce::reproduce(scenarios, &["paper", "improved"], out, threads, duration) {
+        Ok(all) => {
+            let runs: usize = all.values().map(|p| p.len()).sum();
+            eprintln!(
+                "{runs} runs in {:.2} s; see {}/report.md",
+                start.elapsed().as_secs_f64(),
+                out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(SimError::Input(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(1)
+        }
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Simulate { scenario, out } => simulate(&scenario, &out),
+        Command::Reproduce {
+            out,
+            scenarios,
+            duration,
+        } => reproduce(&scenarios, &out, duration),
         Command::Eval {
             model,
             zeta,

@@ -1,0 +1,98 @@
+//! `flexarm reproduce` on shortened runs: every file, the summary's keys, and byte-identical
+//! results on a second run apart from `wall_s`.
+
+use std::path::Path;
+use std::process::Command;
+
+const RUNS: [&str; 7] = [
+    "ann-dm0.5",
+    "ann-dm5",
+    "ct-baseline-dm5",
+    "lqr-off-dm0.5",
+    "lqr-off-dm5",
+    "w-ann-dm0.5",
+    "w-ann-dm5",
+];
+const KEYS: [&str; 9] = [
+    "mass_settle_s",
+    "mass_overshoot",
+    "track_settle_s",
+    "rms_error",
+    "max_abs_error_last_2s",
+    "max_abs_mode1_after_2s",
+    "rms_mode1_after_2s",
+    "rms_tau",
+    "wall_s",
+];
+
+fn reproduce(out: &Path) {
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let o = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(["reproduce", "--duration", "0.4", "--scenarios"])
+        .arg(&scenarios)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .expect("run flexarm");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+fn without_wall(json: &str) -> serde_json::Value {
+    let mut v: serde_json::Value = serde_json::from_str(json).expect("JSON");
+    fn strip(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => {
+                m.remove("wall_s");
+                m.values_mut().for_each(strip);
+            }
+            serde_json::Value::Array(a) => a.iter_mut().for_each(strip),
+            _ => {}
+        }
+    }
+    strip(&mut v);
+    v
+}
+
+#[test]
+fn writes_every_file_and_repeats_exactly() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    reproduce(&a);
+    reproduce(&b);
+    let summary = std::fs::read_to_string(a.join("summary.json")).expect("summary.json");
+    let json: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
+    for run in RUNS {
+        let m = &json["paper"][run];
+        for key in KEYS {
+            assert!(m.get(key).is_some(), "paper.{run} lacks {key}");
+        }
+        for f in ["trajectory.csv", "summary.json"] {
+            let (x, y) = (
+                a.join("paper").join(run).join(f),
+                b.join("paper").join(run).join(f),
+            );
+            let (x, y) = (
+                std::fs::read_to_string(x).expect("file"),
+                std::fs::read_to_string(y).expect("file"),
+            );
+            if f.ends_with(".csv") {
+                assert_eq!(x, y, "{run}/{f} differs between runs");
+            } else {
+                assert_eq!(
+                    without_wall(&x),
+                    without_wall(&y),
+                    "{run}/{f} differs between runs"
+                );
+            }
+        }
+    }
+    assert_eq!(
+        without_wall(&summary),
+        without_wall(&std::fs::read_to_string(b.join("summary.json")).expect("b"))
+    );
+    let report = std::fs::read_to_string(a.join("report.md")).expect("report.md");
+    assert!(
+        report.contains("| claim |") && report.matches("reproduced").count() >= 5,
+        "{report}"
+    );
+}
