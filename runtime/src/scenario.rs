@@ -41,6 +41,7 @@ struct RawController {
     epsilon_m: Option<f64>,
     boundary_layer: Option<f64>,
     rates: Option<RawRates>,
+    startup_blend: Option<f64>,
     td: Option<RawTd>,
     estimator: Option<RawEstimator>,
     network: Option<RawNetwork>,
@@ -755,6 +756,7 @@ impl Scenario {
             measured_rates: c.rates.unwrap_or(RawRates::Td) == RawRates::Measured,
             td,
             period,
+            startup_blend: scalar("controller.startup_blend", c.startup_blend.unwrap_or(0.0), 0.0, 1e3)?,
         }))
     }
 

@@ -82,6 +82,9 @@ pub struct ControllerSettings<const NR: usize> {
     pub td: [CascadeParams; NR],
     /// Control period (s).
     pub period: f64,
+    /// Seconds over which the reference is blended from the initial angles onto the path
+    /// (0: the paper's θd from t = 0).
+    pub startup_blend: f64,
 }
 
 /// What one control step reports (for trajectory.csv).
@@ -147,6 +150,7 @@ pub struct CompositeController<
     buffers: RegressionBuffers<N>,
     tick: usize,
     last_tau: [f64; NR],
+    theta0: [f64; NR],
     _model: std::marker::PhantomData<M>,
 }
 
@@ -199,6 +203,7 @@ impl<
             buffers: RegressionBuffers::default(),
             tick: 0,
             last_tau: [0.0; NR],
+            theta0: std::array::from_fn(|i| zeta0[3 + i]),
             _model: std::marker::PhantomData,
         }
     }
@@ -253,9 +258,10 @@ impl<
             None => s.nominal_payload,
         };
         // Slow law, eq. 35.
-        let (theta_d, theta_dot_d, theta_ddot_d) = desired::<NR>(t);
+        let (path, _, _) = desired::<NR>(t);
+        let (theta_d, theta_dot_d, theta_ddot_d) = blended::<NR>(t, s.startup_blend, &self.theta0);
         let mut d = Diagnostics::<NR> {
-            theta_d,
+            theta_d: path,
             m_hat,
             ..Default::default()
         };
@@ -264,10 +270,12 @@ impl<
         for i in 0..NR {
             theta[i] = meas.zeta[3 + i];
             theta_dot[i] = rate[3 + i];
-            d.e[i] = theta[i] - theta_d[i];
+            // Logged against the paper's path; the law tracks the (blended) reference.
+            d.e[i] = theta[i] - path[i];
+            let e = theta[i] - theta_d[i];
             let e_dot = theta_dot[i] - theta_dot_d[i];
-            d.s[i] = e_dot + s.lambda[i] * d.e[i];
-            d.theta_dot_r[i] = theta_dot_d[i] - s.lambda[i] * d.e[i];
+            d.s[i] = e_dot + s.lambda[i] * e;
+            d.theta_dot_r[i] = theta_dot_d[i] - s.lambda[i] * e;
             d.theta_ddot_r[i] = theta_ddot_d[i] - s.lambda[i] * e_dot;
         }
         let model = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat);
@@ -349,6 +357,28 @@ fn sgn(x: f64) -> f64 {
     }
 }
 
+/// The desired path, blended over `blend` seconds from rest at the initial joint angles
+/// θ(0) onto it: θr = p θd + (1 − p) θ(0), p(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (zero rate and
+/// acceleration at both ends), so the law does not start from a 1 rad error.
+fn blended<const NR: usize>(t: f64, blend: f64, theta0: &[f64; NR]) -> ([f64; NR], [f64; NR], [f64; NR]) {
+    let (p, v, a) = desired::<NR>(t);
+    if blend <= 0.0 || t >= blend {
+        return (p, v, a);
+    }
+    let x = t / blend;
+    let w = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+    let w1 = 30.0 * x * x * (1.0 - x) * (1.0 - x) / blend;
+    let w2 = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / (blend * blend);
+    let mut out = ([0.0; NR], [0.0; NR], [0.0; NR]);
+    for i in 0..NR {
+        let gap = p[i] - theta0[i];
+        out.0[i] = theta0[i] + w * gap;
+        out.1[i] = w * v[i] + w1 * gap;
+        out.2[i] = w * a[i] + 2.0 * w1 * v[i] + w2 * gap;
+    }
+    out
+}
+
 fn desired<const NR: usize>(t: f64) -> ([f64; NR], [f64; NR], [f64; NR]) {
     let (p, v, a) = paper_path(t);
     let mut out = ([0.0; NR], [0.0; NR], [0.0; NR]);
@@ -390,5 +420,28 @@ fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
     match previous {
         Some(p) => solve_care_warm(&a, &b, &q, &r, p).or_else(|_| solve_care(&a, &b, &q, &r)),
         None => solve_care(&a, &b, &q, &r),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn blend_starts_at_rest_and_joins_the_path() {
+        let theta0 = [0.0, 0.0];
+        let (p, v, _) = blended::<2>(0.0, 1.0, &theta0);
+        assert_eq!((p, v), (theta0, [0.0, 0.0]));
+        let h = 1e-6;
+        for t in [0.2, 0.5, 0.9] {
+            let (p0, v0, a0) = blended::<2>(t, 1.0, &theta0);
+            let (pp, vp, _) = blended::<2>(t + h, 1.0, &theta0);
+            let (pm, vm, _) = blended::<2>(t - h, 1.0, &theta0);
+            for i in 0..2 {
+                assert!(((pp[i] - pm[i]) / (2.0 * h) - v0[i]).abs() < 1e-6);
+                assert!(((vp[i] - vm[i]) / (2.0 * h) - a0[i]).abs() < 1e-5);
+            }
+        }
+        assert_eq!(blended::<2>(1.5, 1.0, &theta0), desired::<2>(1.5));
     }
 }
