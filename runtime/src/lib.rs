@@ -10,6 +10,7 @@ pub mod joint_space;
 pub mod model;
 pub mod models;
 pub mod plant;
+pub mod plots;
 pub mod reproduce;
 pub mod riccati;
 pub mod scenario;

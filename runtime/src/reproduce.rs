@@ -1,6 +1,7 @@
 //! `flexarm reproduce`: every run of every profile under `scenarios/` (paper, improved), in
 //! parallel, with per-run outputs, the metrics of the paper's claims and a report.
 
+use crate::plots::{profile_figures, Trajectory};
 use crate::scenario::Scenario;
 use crate::simulate::{run_scenario, write_outputs, SimError};
 use serde::Serialize;
@@ -159,8 +160,8 @@ pub fn reproduce(
         }
     }
     let next = std::sync::atomic::AtomicUsize::new(0);
-    let results: std::sync::Mutex<Vec<(usize, Result<RunMetrics, SimError>)>> =
-        std::sync::Mutex::new(Vec::new());
+    type Done = (usize, Result<(RunMetrics, String), SimError>);
+    let results: std::sync::Mutex<Vec<Done>> = std::sync::Mutex::new(Vec::new());
     std::thread::scope(|s| {
         for _ in 0..threads.max(1).min(jobs.len().max(1)) {
             s.spawn(|| loop {
@@ -170,12 +171,13 @@ pub fn reproduce(
                 };
                 let r = run_scenario(sc, &mut |_, _| {}).and_then(|o| {
                     write_outputs(&out.join(profile).join(run), &o)?;
-                    metrics(&o.csv, sc.payload, o.summary.wall_s).map_err(|message| {
+                    let m = metrics(&o.csv, sc.payload, o.summary.wall_s).map_err(|message| {
                         SimError::Failed {
                             time: sc.duration,
                             message,
                         }
-                    })
+                    })?;
+                    Ok((m, o.csv))
                 });
                 results
                     .lock()
@@ -187,9 +189,10 @@ pub fn reproduce(
     let mut results = results.into_inner().expect("threads joined");
     results.sort_by_key(|(i, _)| *i);
     let mut all: BTreeMap<String, Profile> = BTreeMap::new();
+    let mut trajectories: BTreeMap<String, BTreeMap<String, (Trajectory, f64)>> = BTreeMap::new();
     for (i, r) in results {
         let (profile, run, sc) = &jobs[i];
-        let m = r.map_err(|e| match e {
+        let (m, csv) = r.map_err(|e| match e {
             SimError::Failed { time, message } => SimError::Failed {
                 time,
                 message: format!("{}: {message}", sc.file),
@@ -199,13 +202,26 @@ pub fn reproduce(
         all.entry(profile.clone())
             .or_default()
             .insert(run.clone(), m);
+        trajectories
+            .entry(profile.clone())
+            .or_default()
+            .insert(run.clone(), (Trajectory::parse(&csv), sc.payload));
+    }
+    let mut figures: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for (profile, runs) in &trajectories {
+        let dir = out.join(profile).join("plots");
+        let written = profile_figures(&dir, profile, runs).map_err(|message| SimError::Output {
+            path: dir.display().to_string(),
+            message,
+        })?;
+        figures.insert(profile.clone(), written);
     }
     let json = serde_json::to_string_pretty(&all).map_err(|e| SimError::Output {
         path: "summary.json".into(),
         message: e.to_string(),
     })?;
     write_atomic(&out.join("summary.json"), &json)?;
-    write_atomic(&out.join("report.md"), &report(&all))?;
+    write_atomic(&out.join("report.md"), &report(&all, &figures))?;
     Ok(all)
 }
 
@@ -230,7 +246,7 @@ fn fmt_opt(v: Option<f64>) -> String {
 type Verdict<'a> = dyn Fn(&str) -> (String, bool) + 'a;
 
 /// The claims of MODEL.md §4, each with the runs' figures side by side.
-pub fn report(all: &BTreeMap<String, Profile>) -> String {
+pub fn report(all: &BTreeMap<String, Profile>, figures: &BTreeMap<String, Vec<String>>) -> String {
     let mut r = String::from("# flexarm reproduction of Shen et al.\n\n");
     r.push_str("Each claim of MODEL.md §4 with the figures of each profile. Settled: |e| ≤ 0.01 rad, |m̂ − m| ≤ 2 % of m, from then to the end.\n\n");
     let get = |p: &str, run: &str| all.get(p).and_then(|x| x.get(run));
@@ -313,6 +329,12 @@ pub fn report(all: &BTreeMap<String, Profile>) -> String {
                 m.rms_tau[0],
                 m.rms_tau[1]
             );
+        }
+    }
+    for (profile, names) in figures {
+        let _ = writeln!(r, "\n## Figures: {profile}\n");
+        for n in names {
+            let _ = writeln!(r, "![{profile} {n}]({profile}/plots/{n}.png)\n");
         }
     }
     r

@@ -756,7 +756,12 @@ impl Scenario {
             measured_rates: c.rates.unwrap_or(RawRates::Td) == RawRates::Measured,
             td,
             period,
-            startup_blend: scalar("controller.startup_blend", c.startup_blend.unwrap_or(0.0), 0.0, 1e3)?,
+            startup_blend: scalar(
+                "controller.startup_blend",
+                c.startup_blend.unwrap_or(0.0),
+                0.0,
+                1e3,
+            )?,
         }))
     }
 

@@ -90,7 +90,32 @@ fn writes_every_file_and_repeats_exactly() {
         without_wall(&summary),
         without_wall(&std::fs::read_to_string(b.join("summary.json")).expect("b"))
     );
+    for fig in [
+        "payload-estimate",
+        "network-estimate",
+        "tracking-dm0.5",
+        "tracking-dm5",
+        "modes-dm5",
+        "modes-lqr-off-dm5",
+    ] {
+        for ext in ["svg", "png"] {
+            let (x, y) = (
+                a.join(format!("paper/plots/{fig}.{ext}")),
+                b.join(format!("paper/plots/{fig}.{ext}")),
+            );
+            let (x, y) = (
+                std::fs::read(&x).expect("figure"),
+                std::fs::read(&y).expect("figure"),
+            );
+            assert!(x.len() > 1000, "{fig}.{ext} is empty");
+            assert_eq!(x, y, "{fig}.{ext} differs between runs");
+        }
+    }
     let report = std::fs::read_to_string(a.join("report.md")).expect("report.md");
+    assert!(
+        report.contains("](paper/plots/tracking-dm5.png)"),
+        "{report}"
+    );
     assert!(
         report.contains("| claim |") && report.matches("reproduced").count() >= 5,
         "{report}"

@@ -360,7 +360,11 @@ fn sgn(x: f64) -> f64 {
 /// The desired path, blended over `blend` seconds from rest at the initial joint angles
 /// θ(0) onto it: θr = p θd + (1 − p) θ(0), p(τ) = 10τ³ − 15τ⁴ + 6τ⁵ (zero rate and
 /// acceleration at both ends), so the law does not start from a 1 rad error.
-fn blended<const NR: usize>(t: f64, blend: f64, theta0: &[f64; NR]) -> ([f64; NR], [f64; NR], [f64; NR]) {
+fn blended<const NR: usize>(
+    t: f64,
+    blend: f64,
+    theta0: &[f64; NR],
+) -> ([f64; NR], [f64; NR], [f64; NR]) {
     let (p, v, a) = desired::<NR>(t);
     if blend <= 0.0 || t >= blend {
         return (p, v, a);
@@ -434,7 +438,7 @@ mod tests {
         assert_eq!((p, v), (theta0, [0.0, 0.0]));
         let h = 1e-6;
         for t in [0.2, 0.5, 0.9] {
-            let (p0, v0, a0) = blended::<2>(t, 1.0, &theta0);
+            let (_, v0, a0) = blended::<2>(t, 1.0, &theta0);
             let (pp, vp, _) = blended::<2>(t + h, 1.0, &theta0);
             let (pm, vm, _) = blended::<2>(t - h, 1.0, &theta0);
             for i in 0..2 {

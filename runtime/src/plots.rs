@@ -1,0 +1,334 @@
+//! The reproduction's figures, as SVG and PNG, drawn with plotters and an embedded DejaVu Sans
+//! (no system font or package needed): payload estimate (paper Fig. 3), network estimate vs
+//! true uncertainty (Fig. 5), joint tracking (Figs. 4, 6, 8, …) and first-mode coordinates
+//! (Figs. 7, 9, 10, …), W-ANN and ANN overlaid where the paper compares them.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
+const SIZE: (u32, u32) = (900, 620);
+const COLOURS: [RGBColor; 4] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(80, 80, 80),
+];
+
+/// Columns of one trajectory.csv, by name.
+pub struct Trajectory {
+    columns: BTreeMap<String, Vec<f64>>,
+}
+
+impl Trajectory {
+    /// Parses trajectory.csv text.
+    pub fn parse(csv: &str) -> Trajectory {
+        let mut lines = csv.lines();
+        let header: Vec<String> = lines
+            .next()
+            .unwrap_or_default()
+            .split(',')
+            .map(String::from)
+            .collect();
+        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); header.len()];
+        for l in lines {
+            for (c, v) in cols.iter_mut().zip(l.split(',')) {
+                c.push(v.parse().unwrap_or(f64::NAN));
+            }
+        }
+        Trajectory {
+            columns: header.into_iter().zip(cols).collect(),
+        }
+    }
+
+    fn get(&self, name: &str) -> &[f64] {
+        self.columns.get(name).map_or(&[], |v| v.as_slice())
+    }
+}
+
+/// One line of a panel: legend label and values against t.
+struct Line<'a> {
+    label: String,
+    t: &'a [f64],
+    y: &'a [f64],
+    colour: RGBColor,
+    dashed: bool,
+}
+
+/// A panel: title, y-axis label and lines.
+struct Panel<'a> {
+    title: String,
+    y_label: &'static str,
+    lines: Vec<Line<'a>>,
+}
+
+fn register_font() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        // The embedded font always parses; plotters reports failure as `()` only.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    caption: &str,
+    panels: &[Panel],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    root.fill(&WHITE).map_err(err)?;
+    let root = root.titled(caption, ("sans-serif", 22)).map_err(err)?;
+    let areas = root.split_evenly((panels.len(), 1));
+    for (area, panel) in areas.iter().zip(panels) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut t_end: f64 = 0.0;
+        for l in &panel.lines {
+            for &y in l.y.iter().filter(|y| y.is_finite()) {
+                lo = lo.min(y);
+                hi = hi.max(y);
+            }
+            t_end = t_end.max(l.t.last().copied().unwrap_or(0.0));
+        }
+        if !lo.is_finite() {
+            (lo, hi) = (-1.0, 1.0);
+        }
+        let pad = ((hi - lo) * 0.08).max(1e-9);
+        let mut chart = ChartBuilder::on(area)
+            .caption(&panel.title, ("sans-serif", 17))
+            .margin(8)
+            .x_label_area_size(38)
+            .y_label_area_size(70)
+            .build_cartesian_2d(0.0..t_end.max(1e-9), (lo - pad)..(hi + pad))
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("t (s)")
+            .y_desc(panel.y_label)
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(err)?;
+        for l in &panel.lines {
+            let colour = l.colour;
+            let points: Vec<(f64, f64)> =
+                l.t.iter()
+                    .copied()
+                    .zip(l.y.iter().copied())
+                    .filter(|p| p.1.is_finite())
+                    .collect();
+            let style = ShapeStyle::from(&colour).stroke_width(2);
+            let series = if l.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(points, 6, 4, style))
+                    .map_err(err)?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(points, style))
+                    .map_err(err)?
+            };
+            series.label(l.label.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 22, y)], colour.stroke_width(2))
+            });
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 13))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), String> {
+    register_font();
+    let svg = dir.join(format!("{name}.svg"));
+    let png = dir.join(format!("{name}.png"));
+    {
+        let area = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        draw(&area, caption, panels)?;
+    }
+    let area = BitMapBackend::new(&png, SIZE).into_drawing_area();
+    draw(&area, caption, panels)
+}
+
+/// Draws every figure of one profile into `dir` from its runs' trajectories (run name →
+/// trajectory) and true payloads.
+pub fn profile_figures(
+    dir: &Path,
+    profile: &str,
+    runs: &BTreeMap<String, (Trajectory, f64)>,
+) -> Result<Vec<String>, String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut written = Vec::new();
+    let run = |name: &str| runs.get(name);
+    // Fig. 3: payload estimate.
+    let mut lines = Vec::new();
+    let mut truths = Vec::new();
+    for (i, name) in ["w-ann-dm5", "w-ann-dm0.5"].iter().enumerate() {
+        if let Some((tr, m)) = run(name) {
+            lines.push(Line {
+                label: format!("estimate, {name}"),
+                t: tr.get("t"),
+                y: tr.get("m_hat"),
+                colour: COLOURS[i],
+                dashed: false,
+            });
+            truths.push((tr.get("t"), *m, i));
+        }
+    }
+    let truth_values: Vec<(Vec<f64>, String, usize)> = truths
+        .iter()
+        .map(|(t, m, i)| (vec![*m; t.len()], format!("true m = {m} kg"), *i))
+        .collect();
+    for ((t, _, _), (v, label, i)) in truths.iter().zip(&truth_values) {
+        lines.push(Line {
+            label: label.clone(),
+            t,
+            y: v,
+            colour: COLOURS[*i],
+            dashed: true,
+        });
+    }
+    if !lines.is_empty() {
+        save(
+            dir,
+            "payload-estimate",
+            &format!("{profile}: payload estimate (paper Fig. 3)"),
+            &[Panel {
+                title: "W-ANN".into(),
+                y_label: "mass (kg)",
+                lines,
+            }],
+        )?;
+        written.push("payload-estimate".into());
+    }
+    // Fig. 5: network estimate against the true lumped uncertainty.
+    if let Some((tr, _)) = run("w-ann-dm5") {
+        let panels: Vec<Panel> = (1..=2)
+            .map(|j| Panel {
+                title: format!("joint {j}, W-ANN, ΔM = 5"),
+                y_label: "N·m",
+                lines: vec![
+                    Line {
+                        label: format!("f{j} (true, eq. 30)"),
+                        t: tr.get("t"),
+                        y: tr.get(&format!("f{j}")),
+                        colour: COLOURS[3],
+                        dashed: false,
+                    },
+                    Line {
+                        label: format!("f_hat{j} (network)"),
+                        t: tr.get("t"),
+                        y: tr.get(&format!("f_hat{j}")),
+                        colour: COLOURS[1],
+                        dashed: false,
+                    },
+                ],
+            })
+            .collect();
+        save(
+            dir,
+            "network-estimate",
+            &format!("{profile}: network estimate vs true uncertainty (paper Fig. 5)"),
+            &panels,
+        )?;
+        written.push("network-estimate".into());
+    }
+    // Joint tracking and first-mode coordinates, runs overlaid as the paper compares them.
+    let groups: [(&str, &str, &[&str]); 4] = [
+        (
+            "dm0.5",
+            "ΔM = 0.5: W-ANN vs ANN",
+            &["w-ann-dm0.5", "ann-dm0.5"],
+        ),
+        (
+            "dm5",
+            "ΔM = 5: W-ANN vs ANN vs computed torque",
+            &["w-ann-dm5", "ann-dm5", "ct-baseline-dm5"],
+        ),
+        (
+            "lqr-off-dm0.5",
+            "ΔM = 0.5: LQR on vs off",
+            &["w-ann-dm0.5", "lqr-off-dm0.5"],
+        ),
+        (
+            "lqr-off-dm5",
+            "ΔM = 5: LQR on vs off",
+            &["w-ann-dm5", "lqr-off-dm5"],
+        ),
+    ];
+    for (tag, caption, names) in groups {
+        let present: Vec<(&str, &Trajectory)> = names
+            .iter()
+            .filter_map(|n| run(n).map(|(t, _)| (*n, t)))
+            .collect();
+        if present.is_empty() {
+            continue;
+        }
+        let mut panels = Vec::new();
+        for j in 1..=2 {
+            let mut lines = vec![Line {
+                label: format!("θ{j}d"),
+                t: present[0].1.get("t"),
+                y: present[0].1.get(&format!("theta{j}_d")),
+                colour: COLOURS[3],
+                dashed: true,
+            }];
+            for (i, (n, tr)) in present.iter().enumerate() {
+                lines.push(Line {
+                    label: format!("θ{j}, {n}"),
+                    t: tr.get("t"),
+                    y: tr.get(&format!("theta{j}")),
+                    colour: COLOURS[i],
+                    dashed: false,
+                });
+            }
+            panels.push(Panel {
+                title: format!("joint {j}"),
+                y_label: "angle (rad)",
+                lines,
+            });
+        }
+        save(
+            dir,
+            &format!("tracking-{tag}"),
+            &format!("{profile}: joint tracking, {caption}"),
+            &panels,
+        )?;
+        written.push(format!("tracking-{tag}"));
+        let mut panels = Vec::new();
+        for (link, q) in [(1, "q11"), (2, "q21")] {
+            let lines = present
+                .iter()
+                .enumerate()
+                .map(|(i, (n, tr))| Line {
+                    label: format!("{q}, {n}"),
+                    t: tr.get("t"),
+                    y: tr.get(q),
+                    colour: COLOURS[i],
+                    dashed: false,
+                })
+                .collect();
+            panels.push(Panel {
+                title: format!("link {link}, first mode"),
+                y_label: "modal coordinate (m)",
+                lines,
+            });
+        }
+        save(
+            dir,
+            &format!("modes-{tag}"),
+            &format!("{profile}: first-mode coordinates, {caption}"),
+            &panels,
+        )?;
+        written.push(format!("modes-{tag}"));
+    }
+    Ok(written)
+}
