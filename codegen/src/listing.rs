@@ -42,14 +42,6 @@ pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
     out
 }
 
-/// The whole listing as one text.
-pub fn listing(d: &Dynamics) -> String {
-    sections(d)
-        .into_iter()
-        .map(|(title, body)| format!("# {title}\n{body}\n"))
-        .collect()
-}
-
 fn entries(d: &Dynamics, title: &str, mat: &[Vec<ExprId>], symmetric: bool) -> String {
     let mut out = String::new();
     for (i, row) in mat.iter().enumerate() {

@@ -24,7 +24,7 @@ fn problem(theta: [f64; 2]) -> Problem {
     let sp = model
         .singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &[0.0, 0.0])
         .expect("mass matrix positive definite");
-    let (a, b) = sp.fast_system();
+    let (a, b) = sp.fast_system::<8>();
     let mut q = SMatrix::<f64, 8, 8>::identity() * 10.0;
     q[(0, 0)] = 100.0;
     (

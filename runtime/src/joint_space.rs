@@ -7,7 +7,7 @@
 
 use crate::model::GeneratedModel;
 use crate::plant::{combine, PlantError, PlantWorkspace};
-use nalgebra::{Cholesky, DMatrix, SMatrix, SVector};
+use nalgebra::{Cholesky, SMatrix, SVector};
 use std::marker::PhantomData;
 
 /// Number of base coordinates (x0, y0, θ0) eliminated by the reduction.
@@ -80,9 +80,12 @@ impl<const NR: usize, const NF: usize> SingularPerturbation<NR, NF> {
 
     /// The fast system L̇ = A_f L + B_f τ_f of eq. 43 with the errata of MODEL.md §5:
     /// A_f = [0 I; −N̄ff K̃ 0], B_f = [0; N̄fr]; state L = [z − z̄; μ ż], fast time t/μ.
-    pub fn fast_system(&self) -> (DMatrix<f64>, DMatrix<f64>) {
-        let mut a = DMatrix::zeros(2 * NF, 2 * NF);
-        let mut b = DMatrix::zeros(2 * NF, NR);
+    /// Fixed size (NX = 2·NF, which stable Rust cannot write as a type), so gain scheduling
+    /// allocates nothing.
+    pub fn fast_system<const NX: usize>(&self) -> (SMatrix<f64, NX, NX>, SMatrix<f64, NX, NR>) {
+        assert!(NX == 2 * NF, "the fast state has 2·NF components");
+        let mut a = SMatrix::<f64, NX, NX>::zeros();
+        let mut b = SMatrix::<f64, NX, NR>::zeros();
         let nk = -(self.n_ff * self.k_tilde);
         for i in 0..NF {
             a[(i, NF + i)] = 1.0;

@@ -564,6 +564,19 @@ impl Scenario {
                 std::array::from_fn(|i| out[i])
             }
         };
+        for (i, p) in td.iter().enumerate() {
+            // The discrete TD needs h0 ≥ the sample period (it is unstable below h/2).
+            crate::tracking_differentiator::CascadedTd::new(*p, period).map_err(|err| {
+                e(
+                    "controller.td",
+                    format!(
+                        "joint {}: {err} (control_rate = {} Hz)",
+                        i + 1,
+                        self.control_rate
+                    ),
+                )
+            })?;
+        }
         let estimator = match (&c.estimator, computed_torque) {
             (None, _) | (_, true) => None,
             (Some(est), false) => {

@@ -144,7 +144,8 @@ pub fn run<M: GeneratedModel<N>, const N: usize>(
             .error(
                 "controller",
                 format!(
-                    "closed-loop control is available for 2-joint models (shen2023), not {}",
+                    "a [controller] needs the closed-loop runner (run_scenario or closed_loop::run_closed); \
+                     closed-loop control is available for the 2-joint shen2023 model, not {}",
                     M::NAME
                 ),
             )

@@ -232,3 +232,14 @@ fn open_loop_input_and_controller_are_exclusive() {
         &["input", "not both"],
     );
 }
+
+#[test]
+fn td_filter_factor_below_the_sample_period_is_rejected() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+    )
+    .expect("paper scenario")
+    .replace("control_rate = 2500.0", "control_rate = 20.0")
+    .replace("output_rate = 100.0", "output_rate = 20.0");
+    rejected(&text, &["controller.td", "joint 1"]);
+}

@@ -119,7 +119,7 @@ fn slow_inertia_is_the_schur_complement_of_the_inverse() {
         let lhs = sp.m_rr.try_inverse().expect("invertible");
         let err = (lhs - rhs).abs().max() / lhs.abs().max();
         assert!(err < 1e-10, "M̄rr⁻¹ ≠ N̄rr − N̄rf N̄ff⁻¹ N̄fr: {err:e}");
-        let (a, b) = sp.fast_system();
+        let (a, b) = sp.fast_system::<8>();
         assert_eq!(
             (a.nrows(), a.ncols(), b.nrows(), b.ncols()),
             (8, 8, 8, 2),

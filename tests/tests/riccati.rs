@@ -17,7 +17,7 @@ fn fast_system(payload: f64, theta: [f64; 2]) -> Fast {
     let sp = model
         .singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &[0.0, 0.0])
         .expect("mass matrix positive definite");
-    let (a, b) = sp.fast_system();
+    let (a, b) = sp.fast_system::<8>();
     (
         SMatrix::from_fn(|i, j| a[(i, j)]),
         SMatrix::from_fn(|i, j| b[(i, j)]),

@@ -416,9 +416,7 @@ fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
     lqr: &LqrSettings,
     previous: Option<&CareSolution<NX, NR>>,
 ) -> Result<CareSolution<NX, NR>, RiccatiError> {
-    let (a, b) = sp.fast_system();
-    let a = SMatrix::<f64, NX, NX>::from_fn(|i, j| a[(i, j)]);
-    let b = SMatrix::<f64, NX, NR>::from_fn(|i, j| b[(i, j)]);
+    let (a, b) = sp.fast_system::<NX>();
     let q = SMatrix::<f64, NX, NX>::from_fn(|i, j| if i == j { lqr.q[i] } else { 0.0 });
     let r = SMatrix::<f64, NR, NR>::from_fn(|i, j| if i == j { lqr.r[i] } else { 0.0 });
     match previous {
