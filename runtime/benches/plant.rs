@@ -71,7 +71,8 @@ fn controller_step(b: divan::Bencher) {
         .controller_settings::<2>(4)
         .expect("valid")
         .expect("closed loop");
-    let mut c = CompositeController::<Shen2023, 9, 6, 2, 4, 8>::new(settings, &[0.0; 9]);
+    let mut c = CompositeController::<Shen2023, 9, 6, 2, 4, 8, 12>::new(settings, &[0.0; 9])
+        .unwrap_or_else(|e| panic!("{e}"));
     let mut t = 0.0;
     b.bench_local(|| {
         t += 4e-4;
@@ -92,7 +93,7 @@ fn closed_loop_paper_10s(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
     let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
     b.bench(|| {
-        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(&scenario, &mut |_, _| {})
+        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations
@@ -109,7 +110,7 @@ fn closed_loop_paper_10s_at_5khz(b: divan::Bencher) {
     scenario.output_every = 50;
     scenario.method = flexarm::integrator::Method::Rk4 { substeps: 1 };
     b.bench(|| {
-        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(&scenario, &mut |_, _| {})
+        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations

@@ -21,8 +21,9 @@ pub struct ClosedLoop<
     const NR: usize,
     const NF: usize,
     const NX: usize,
+    const NA: usize,
 > {
-    controller: CompositeController<M, N, NV, NR, NF, NX>,
+    controller: CompositeController<M, N, NV, NR, NF, NX, NA>,
     true_payload: f64,
     disturbance: Disturbance,
     ws: JointSpaceWorkspace<N>,
@@ -36,11 +37,12 @@ impl<
         const NR: usize,
         const NF: usize,
         const NX: usize,
-    > ClosedLoop<M, N, NV, NR, NF, NX>
+        const NA: usize,
+    > ClosedLoop<M, N, NV, NR, NF, NX, NA>
 {
     /// A closed loop around `controller` on a plant with the given truth.
     pub fn new(
-        controller: CompositeController<M, N, NV, NR, NF, NX>,
+        controller: CompositeController<M, N, NV, NR, NF, NX, NA>,
         true_payload: f64,
         disturbance: Disturbance,
     ) -> Self {
@@ -87,7 +89,8 @@ impl<
         const NR: usize,
         const NF: usize,
         const NX: usize,
-    > Driver<N> for ClosedLoop<M, N, NV, NR, NF, NX>
+        const NA: usize,
+    > Driver<N> for ClosedLoop<M, N, NV, NR, NF, NX, NA>
 {
     fn torques(
         &mut self,
@@ -115,7 +118,7 @@ impl<
 
     fn columns(&self) -> String {
         let mut c = String::new();
-        for group in ["theta{}_d", "e{}", "s{}"] {
+        for group in ["theta{}_d", "theta{}_r", "e{}", "s{}"] {
             for i in 1..=NR {
                 let _ = write!(c, ",{}", group.replace("{}", &i.to_string()));
             }
@@ -126,6 +129,7 @@ impl<
                 let _ = write!(c, ",{}", group.replace("{}", &i.to_string()));
             }
         }
+        c.push_str(",gain_scale");
         c
     }
 
@@ -135,6 +139,7 @@ impl<
         for v in d
             .theta_d
             .iter()
+            .chain(&d.theta_r)
             .chain(&d.e)
             .chain(&d.s)
             .chain(std::iter::once(&d.m_hat))
@@ -147,6 +152,7 @@ impl<
             .chain(&f)
             .chain(&d.tau_slow)
             .chain(&d.tau_fast)
+            .chain(std::iter::once(&d.gain_scale))
         {
             let _ = write!(out, ",{v:?}");
         }
@@ -162,6 +168,7 @@ pub fn run_closed<
     const NR: usize,
     const NF: usize,
     const NX: usize,
+    const NA: usize,
 >(
     sc: &Scenario,
     progress: Progress,
@@ -175,7 +182,11 @@ pub fn run_closed<
         sc.check_model(N, NR, NF, &M::COORDINATES)?;
         zeta0.copy_from_slice(&sc.zeta);
     }
-    let controller = CompositeController::<M, N, NV, NR, NF, NX>::new(settings, &zeta0);
+    let controller = CompositeController::<M, N, NV, NR, NF, NX, NA>::new(settings, &zeta0)
+        .map_err(|e| SimError::Failed {
+            time: 0.0,
+            message: e.to_string(),
+        })?;
     let mut driver = ClosedLoop::new(controller, sc.payload, sc.disturbance);
     run_with(sc, &plant, &mut driver, progress)
 }

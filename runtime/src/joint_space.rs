@@ -189,6 +189,102 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         Ok((m, h))
     }
 
+    /// Frequencies (rad/s, ascending) of the modes with the joints held at θ and q = 0: the
+    /// generalized eigenvalues of (K_ff, M*_ff).
+    pub fn held_joint_frequencies(
+        &self,
+        ws: &mut JointSpaceWorkspace<N>,
+        theta: &[f64; NR],
+    ) -> Result<[f64; NF], PlantError> {
+        let mut nu = [0.0; NV];
+        nu[..NR].copy_from_slice(theta);
+        let m = self.mass(ws, &nu)?;
+        let mff: SMatrix<f64, NF, NF> = m.fixed_view::<NF, NF>(NR, NR).into_owned();
+        let l = nalgebra::DMatrix::from_fn(NF, NF, |i, j| mff[(i, j)])
+            .cholesky()
+            .ok_or(PlantError::SingularMassMatrix)?;
+        // L⁻¹ K L⁻ᵀ with K diagonal.
+        let mut a = nalgebra::DMatrix::from_fn(NF, NF, |i, j| {
+            if i == j {
+                M::STIFFNESS[BASE + NR + i]
+            } else {
+                0.0
+            }
+        });
+        let l = l.l();
+        if !l.solve_lower_triangular_mut(&mut a) {
+            return Err(PlantError::SingularMassMatrix);
+        }
+        let mut a = a.transpose();
+        if !l.solve_lower_triangular_mut(&mut a) {
+            return Err(PlantError::SingularMassMatrix);
+        }
+        let mut w: Vec<f64> = a
+            .symmetric_eigenvalues()
+            .iter()
+            .map(|x| x.max(0.0).sqrt())
+            .collect();
+        w.sort_by(f64::total_cmp);
+        Ok(std::array::from_fn(|i| w[i]))
+    }
+
+    /// The elastic modes driven by the joint accelerations, at θ and q = q̇ = 0, with a joint
+    /// offset ρ integrated from them: x = [q; q̇; ρ; ρ̇], u = ρ̈, where the rows of M* give
+    /// q̈ = −M*_ff⁻¹ (K q + M*_fr θ̈) once the joints follow their reference. NA = 2·NF + 2·NR.
+    /// Also returns F = (K − Ω² M*_ff)⁻¹ M*_fr: under joint accelerations θ̈ oscillating at Ω
+    /// the modes' steady forced response is q = −F θ̈.
+    #[allow(clippy::type_complexity)]
+    pub fn modal_reference_system<const NA: usize>(
+        &self,
+        ws: &mut JointSpaceWorkspace<N>,
+        theta: &[f64; NR],
+        omega: f64,
+    ) -> Result<
+        (
+            SMatrix<f64, NA, NA>,
+            SMatrix<f64, NA, NR>,
+            SMatrix<f64, NF, NR>,
+        ),
+        PlantError,
+    > {
+        assert_eq!(NA, 2 * (NF + NR), "augmented modal state size");
+        let mut nu = [0.0; NV];
+        nu[..NR].copy_from_slice(theta);
+        let m = self.mass(ws, &nu)?;
+        let mff: SMatrix<f64, NF, NF> = m.fixed_view::<NF, NF>(NR, NR).into_owned();
+        let mfr: SMatrix<f64, NF, NR> = m.fixed_view::<NF, NR>(NR, 0).into_owned();
+        let chol = Cholesky::new(mff).ok_or(PlantError::SingularMassMatrix)?;
+        let k = SMatrix::<f64, NF, NF>::from_fn(|i, j| {
+            if i == j {
+                M::STIFFNESS[BASE + NR + i]
+            } else {
+                0.0
+            }
+        });
+        let stiffness = -chol.solve(&k);
+        let coupling = -chol.solve(&mfr);
+        // Positive definite while Ω is below the lowest held-joint mode.
+        let forced = Cholesky::new(k - mff * (omega * omega))
+            .ok_or(PlantError::SingularMassMatrix)?
+            .solve(&mfr);
+        let mut a = SMatrix::<f64, NA, NA>::zeros();
+        let mut b = SMatrix::<f64, NA, NR>::zeros();
+        for i in 0..NF {
+            a[(i, NF + i)] = 1.0;
+            for j in 0..NF {
+                a[(NF + i, j)] = stiffness[(i, j)];
+            }
+            for j in 0..NR {
+                b[(NF + i, j)] = coupling[(i, j)];
+            }
+        }
+        for i in 0..NR {
+            a[(2 * NF + i, 2 * NF + NR + i)] = 1.0;
+            b[(2 * NF + NR + i, i)] = 1.0;
+        }
+        Ok((a, b, forced))
+    }
+
     /// The slow and fast subsystems at joint angles θ and rates θ̇ (q = q̇ = 0).
     pub fn singular_perturbation(
         &self,

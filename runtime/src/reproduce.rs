@@ -331,12 +331,54 @@ pub fn report(all: &BTreeMap<String, Profile>, figures: &BTreeMap<String, Vec<St
             );
         }
     }
+    if let Some(improved) = all.get("improved") {
+        r.push_str(&limits(improved));
+    }
     for (profile, names) in figures {
         let _ = writeln!(r, "\n## Figures: {profile}\n");
         for n in names {
             let _ = writeln!(r, "![{profile} {n}]({profile}/plots/{n}.png)\n");
         }
     }
+    r
+}
+
+/// What limits the improved profile on the tracking claims, from its own figures; the
+/// experiments behind each of its settings are cited in scenarios/improved/*.toml.
+fn limits(p: &Profile) -> String {
+    let mut r = String::from("\n## What limits the improved profile\n\n");
+    let worst = |run: &str| {
+        p.get(run)
+            .map(|m| m.max_abs_error_last_2s.iter().copied().fold(0.0, f64::max))
+    };
+    let mode = |run: &str| p.get(run).map(|m| m.rms_mode1_after_2s[1]);
+    if let (Some(w), Some(a), Some(mw), Some(mo)) = (
+        worst("w-ann-dm0.5"),
+        worst("ann-dm0.5"),
+        mode("w-ann-dm0.5"),
+        mode("lqr-off-dm0.5"),
+    ) {
+        let _ = writeln!(
+            r,
+            "- Tracking to 0.01 rad is missed by the vibration of link 2's first mode, not by the \
+             payload: at ΔM = 0.5 the worst error over the last 2 s is {w:.4} rad (W-ANN) and \
+             {a:.4} rad (ANN) while link 2's first mode still swings with an RMS of {mw:.3} m \
+             after 2 s ({mo:.3} m with the LQR off). The mode (2.1–2.6 rad/s with the joints \
+             held at 1.5 kg) is slower than the joint loop, so its reaction torque on the joints \
+             is what the joint error follows."
+        );
+    }
+    r.push_str(
+        "- The start-up excites it: moving the joints 1 rad onto the path within the 2 s window \
+         is shorter than one period of the mode and bends link 2 by metres. A polynomial \
+         start-up shaped on the linear model to cancel the residual vibration left more \
+         (the deflections are far outside the model it is shaped on); slower blends settle \
+         (a 5 s blend tracks within 0.0024 rad afterwards) but only after the 2 s window.\n\
+         - The LQR acting through the joint reference damps the mode (the LQR-off runs vibrate \
+         2.5–4 times more), but damping it faster needs joint excursions that the 0.01 rad band \
+         forbids, and its more aggressive settings destabilise W-ANN at 6 kg (torque RMS 1e3–6e3 \
+         N·m). The sweeps and their figures are in the comments of scenarios/improved/*.toml.\n",
+    );
     r
 }
 

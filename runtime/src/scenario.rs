@@ -2,8 +2,9 @@
 //! initial state and the open-loop torque input. Unknown keys and out-of-range values are
 //! errors naming the file, line and field.
 
-use crate::control::composite::{LqrSettings, Manifold, NetworkSettings};
+use crate::control::composite::{LqrKind, LqrSettings, Manifold, NetworkSettings};
 use crate::control::payload_estimator::{EstimatorSettings, Regression};
+use crate::control::startup::Startup;
 use crate::control::ControllerSettings;
 use crate::input_file::{InputError, Source};
 use crate::integrator::Method;
@@ -41,7 +42,8 @@ struct RawController {
     epsilon_m: Option<f64>,
     boundary_layer: Option<f64>,
     rates: Option<RawRates>,
-    startup_blend: Option<f64>,
+    startup: Option<RawStartup>,
+    hf_gain_cap: Option<f64>,
     td: Option<RawTd>,
     estimator: Option<RawEstimator>,
     network: Option<RawNetwork>,
@@ -53,6 +55,20 @@ struct RawController {
 enum RawControllerKind {
     Composite,
     ComputedTorque,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "kebab-case")]
+enum RawStartup {
+    None,
+    Blend {
+        duration: f64,
+    },
+    Shaped {
+        duration: f64,
+        modes: Option<i64>,
+        robust: Option<bool>,
+    },
 }
 
 #[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
@@ -105,6 +121,13 @@ struct RawNetwork {
 
 #[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
 #[serde(rename_all = "kebab-case")]
+enum RawLqrKind {
+    Torque,
+    Reference,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
 enum RawManifold {
     Eq8,
     Zero,
@@ -114,6 +137,7 @@ enum RawManifold {
 #[serde(deny_unknown_fields)]
 struct RawLqr {
     enabled: bool,
+    kind: Option<RawLqrKind>,
     q: Option<Vec<f64>>,
     r: Option<Vec<f64>>,
     update_period: Option<f64>,
@@ -716,7 +740,14 @@ impl Scenario {
         };
         let lqr = match (&c.lqr, computed_torque) {
             (Some(l), false) if l.enabled => {
-                let nx = 2 * modes;
+                let kind = match l.kind.unwrap_or(RawLqrKind::Torque) {
+                    RawLqrKind::Torque => LqrKind::Torque,
+                    RawLqrKind::Reference => LqrKind::Reference,
+                };
+                let (nx, state) = match kind {
+                    LqrKind::Torque => (2 * modes, "L = [z − z̄; μż]"),
+                    LqrKind::Reference => (2 * (modes + NR), "x = [q; q̇; ρ; ρ̇]"),
+                };
                 let q = l.q.clone().unwrap_or_else(|| {
                     std::iter::once(100.0)
                         .chain(std::iter::repeat(10.0))
@@ -730,7 +761,7 @@ impl Scenario {
                         .collect()
                 });
                 if q.len() != nx || q.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
-                    return Err(e("controller.lqr.q", format!("needs {nx} finite values >= 0 (the diagonal of Q for L = [z − z̄; μż]), got {q:?}")));
+                    return Err(e("controller.lqr.q", format!("needs {nx} finite values >= 0 (the diagonal of Q for {state}), got {q:?}")));
                 }
                 if r.len() != NR || r.iter().any(|x| !(x.is_finite() && *x > 0.0)) {
                     return Err(e(
@@ -745,6 +776,7 @@ impl Scenario {
                     1e6,
                 )?;
                 Some(LqrSettings {
+                    kind,
                     q,
                     r,
                     update_every: ((update_period / period).round() as usize).max(1),
@@ -769,12 +801,34 @@ impl Scenario {
             measured_rates: c.rates.unwrap_or(RawRates::Td) == RawRates::Measured,
             td,
             period,
-            startup_blend: scalar(
-                "controller.startup_blend",
-                c.startup_blend.unwrap_or(0.0),
-                0.0,
-                1e3,
-            )?,
+            hf_gain_cap: c
+                .hf_gain_cap
+                .map(|v| scalar("controller.hf_gain_cap", v, 0.01, 2.0))
+                .transpose()?,
+            startup: match &c.startup {
+                None | Some(RawStartup::None) => Startup::None,
+                Some(RawStartup::Blend { duration }) => Startup::Blend {
+                    duration: scalar("controller.startup.duration", *duration, period, 1e3)?,
+                },
+                Some(RawStartup::Shaped {
+                    duration,
+                    modes: shaped,
+                    robust,
+                }) => {
+                    let m = shaped.unwrap_or(1);
+                    if !(1..=modes as i64).contains(&m) {
+                        return Err(e(
+                            "controller.startup.modes",
+                            format!("must be an integer from 1 to {modes} (the model's modal coordinates), got {m}"),
+                        ));
+                    }
+                    Startup::Shaped {
+                        duration: scalar("controller.startup.duration", *duration, period, 1e3)?,
+                        modes: m as usize,
+                        robust: robust.unwrap_or(false),
+                    }
+                }
+            },
         }))
     }
 

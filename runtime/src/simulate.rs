@@ -375,7 +375,7 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
 pub fn run_scenario(sc: &Scenario, progress: Progress) -> Result<Outcome, SimError> {
     use crate::models::{self, Shen2023};
     if sc.is_closed_loop() && sc.model == "shen2023" {
-        return crate::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8>(sc, progress);
+        return crate::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(sc, progress);
     }
     crate::with_model!(sc.model.as_str(), |M, N| run::<M, N>(sc, progress)).unwrap_or_else(|| {
         Err(sc

@@ -13,7 +13,7 @@ fn scenario(rel: &str) -> Scenario {
 }
 
 fn run(sc: &Scenario) -> Outcome {
-    run_closed::<Shen2023, 9, 6, 2, 4, 8>(sc, &mut |_, _| {})
+    run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(sc, &mut |_, _| {})
         .unwrap_or_else(|e| panic!("{}: {e}", sc.file))
 }
 
@@ -88,7 +88,7 @@ fn trajectory_has_the_controller_columns() {
     let o = run(&sc);
     let header = o.csv.lines().next().expect("header");
     assert!(header.ends_with(
-        ",l0,theta1_d,theta2_d,e1,e2,s1,s2,m_hat,f_hat1,f_hat2,f1,f2,tau_slow1,tau_slow2,tau_fast1,tau_fast2"
+        ",l0,theta1_d,theta2_d,theta1_r,theta2_r,e1,e2,s1,s2,m_hat,f_hat1,f_hat2,f1,f2,tau_slow1,tau_slow2,tau_fast1,tau_fast2,gain_scale"
     ));
     let first: Vec<f64> = o
         .csv

@@ -236,3 +236,79 @@ fn singular_perturbation_blocks_match_the_full_reduced_model() {
         }
     }
 }
+
+/// Held-joint frequencies from the full 9-coordinate M (joint rows and columns removed, base
+/// left free), by an eigen-solve independent of the reduction.
+fn held_frequencies_full(theta: [f64; 2], payload: f64) -> Vec<f64> {
+    let mut zeta = [0.0; N];
+    zeta[3] = theta[0];
+    zeta[4] = theta[1];
+    let m = flexarm_tests::mass_matrix::<Shen2023, N>(&zeta, payload);
+    let keep = [0, 1, 2, 5, 6, 7, 8];
+    let mh = DMatrix::from_fn(7, 7, |i, j| m[keep[i]][keep[j]]);
+    let kh = DMatrix::from_fn(7, 7, |i, j| {
+        if i == j {
+            Shen2023::STIFFNESS[keep[i]]
+        } else {
+            0.0
+        }
+    });
+    let a = mh.try_inverse().expect("M invertible") * kh;
+    let mut w: Vec<f64> = a
+        .complex_eigenvalues()
+        .iter()
+        .filter(|l| l.re > 1e-6)
+        .map(|l| l.re.sqrt())
+        .collect();
+    w.sort_by(f64::total_cmp);
+    w
+}
+
+#[test]
+fn held_joint_frequencies_match_the_full_system() {
+    let mut ws = JointSpaceWorkspace::default();
+    for payload in [1.0, 1.5, 6.0] {
+        for theta in [[0.0, 0.0], [1.0, 1.0], [0.3, 2.0]] {
+            let reduced = Reduced::new(payload).held_joint_frequencies(&mut ws, &theta);
+            let full = held_frequencies_full(theta, payload);
+            assert_eq!(full.len(), 4);
+            for (a, b) in reduced.expect("frequencies").iter().zip(&full) {
+                assert!((a - b).abs() < 1e-9 * b, "{payload} {theta:?}: {a} vs {b}");
+            }
+        }
+    }
+}
+
+#[test]
+fn modal_reference_system_has_the_held_joint_modes_and_a_double_integrator() {
+    let mut ws = JointSpaceWorkspace::default();
+    let theta = [0.7, 1.3];
+    let reduced = Reduced::new(1.5);
+    let (a, b, forced) = reduced
+        .modal_reference_system::<12>(&mut ws, &theta, 0.5)
+        .expect("system");
+    let w = reduced
+        .held_joint_frequencies(&mut ws, &theta)
+        .expect("frequencies");
+    // Eigenvalues ±iω of the modal block, zeros of the joint-offset block.
+    let mut imag: Vec<f64> = DMatrix::from_fn(12, 12, |i, j| a[(i, j)])
+        .complex_eigenvalues()
+        .iter()
+        .map(|l| l.im)
+        .filter(|x| *x > 1e-6)
+        .collect();
+    imag.sort_by(f64::total_cmp);
+    for (x, y) in imag.iter().zip(&w) {
+        assert!((x - y).abs() < 1e-8 * y, "{x} vs {y}");
+    }
+    assert_eq!(
+        b.fixed_view::<2, 2>(10, 0),
+        SMatrix::<f64, 2, 2>::identity()
+    );
+    // The forced response q = −F θ̈ solves (K − Ω² M_ff) q = −M_fr θ̈ for a 0.5 rad/s motion:
+    // checked by substituting into the modal rows of A.
+    let acc = SVector::<f64, 2>::new(0.3, -0.2);
+    let q = -(forced * acc);
+    let qdd = a.fixed_view::<4, 4>(4, 0) * q + b.fixed_view::<4, 2>(4, 0) * acc;
+    assert!((qdd + q * 0.25).norm() < 1e-10 * q.norm(), "q̈ = −Ω² q");
+}

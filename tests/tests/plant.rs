@@ -133,17 +133,27 @@ fn every_shipped_scenario_keeps_the_momentum_zero() {
     scenario_files(&workspace_root().join("scenarios"), &mut files);
     files.sort();
     assert!(files.len() >= 2, "{files:?}");
-    for f in files {
-        let sc = Scenario::from_file(&f).unwrap_or_else(|e| panic!("{e}"));
-        let s = flexarm::simulate::run_scenario(&sc, &mut |_, _| {})
-            .unwrap_or_else(|e| panic!("{e}"))
-            .summary;
-        assert!(
-            s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
-            "{}: {s:?}",
-            f.display()
-        );
-    }
+    // Two workers (the CI machine's cores) share the files.
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        for _ in 0..2 {
+            scope.spawn(|| {
+                while let Some(f) =
+                    files.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+                {
+                    let sc = Scenario::from_file(f).unwrap_or_else(|e| panic!("{e}"));
+                    let s = flexarm::simulate::run_scenario(&sc, &mut |_, _| {})
+                        .unwrap_or_else(|e| panic!("{e}"))
+                        .summary;
+                    assert!(
+                        s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
+                        "{}: {s:?}",
+                        f.display()
+                    );
+                }
+            });
+        }
+    });
 }
 
 #[test]

@@ -10,7 +10,8 @@ use super::payload_estimator::{
     regression_rows, EstimatorSettings, PayloadEstimator, Regression, RegressionBuffers,
 };
 use super::rbf_network::{RbfLayout, RbfNetwork};
-use super::reference::paper_path;
+use super::reference::{paper_path, SinusoidalPath};
+use super::startup::{PlanError, Startup, Transition};
 use crate::joint_space::{JointSpaceModel, JointSpaceWorkspace, SingularPerturbation};
 use crate::model::GeneratedModel;
 use crate::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
@@ -41,10 +42,24 @@ pub enum Manifold {
     Zero,
 }
 
+/// What the LQR acts on.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum LqrKind {
+    /// The paper's eqs. 43–45: τ_f = −K L on the fast subsystem (A_f, B_f), Q of 2·NF entries.
+    Torque,
+    /// The held-joint modes driven by the joint accelerations (`modal_reference_system`):
+    /// u = −K[q; q̇; ρ; ρ̇] is added to the reference acceleration, ρ to the reference, Q of
+    /// 2·NF + 2·NR entries. For plants whose lowest mode lies inside the slow loop's bandwidth,
+    /// where eq. 45's time-scale split does not hold.
+    Reference,
+}
+
 /// LQR settings (eqs. 43–45).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LqrSettings {
-    /// Diagonal of Q (2·NF entries).
+    /// What the LQR acts on.
+    pub kind: LqrKind,
+    /// Diagonal of Q (2·NF entries for `Torque`, 2·NF + 2·NR for `Reference`).
     pub q: Vec<f64>,
     /// Diagonal of R (NR entries).
     pub r: Vec<f64>,
@@ -82,16 +97,21 @@ pub struct ControllerSettings<const NR: usize> {
     pub td: [CascadeParams; NR],
     /// Control period (s).
     pub period: f64,
-    /// Seconds over which the reference is blended from the initial angles onto the path
-    /// (0: the paper's θd from t = 0).
-    pub startup_blend: f64,
+    /// How the reference joins the path from the initial angles.
+    pub startup: Startup,
+    /// Cap on ρ(N̄rr G)·T, G = M̄rr Λ + Kv the law's velocity gain on the joints'
+    /// high-frequency inertia: Λ and Kv are scaled down together when it would be exceeded
+    /// (a zero-order hold is unstable above 2). None: the gains as set.
+    pub hf_gain_cap: Option<f64>,
 }
 
 /// What one control step reports (for trajectory.csv).
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Diagnostics<const NR: usize> {
-    /// θd.
+    /// θd, the path.
     pub theta_d: [f64; NR],
+    /// θr, the reference the law tracks (the path, or the start-up transition onto it).
+    pub theta_r: [f64; NR],
     /// e = θ − θd.
     pub e: [f64; NR],
     /// s = ė + Λe.
@@ -108,6 +128,8 @@ pub struct Diagnostics<const NR: usize> {
     pub tau_slow: [f64; NR],
     /// τ_f.
     pub tau_fast: [f64; NR],
+    /// Factor applied to Λ and Kv by the high-frequency gain cap (1 without one).
+    pub gain_scale: f64,
 }
 
 /// Why a control step failed.
@@ -119,6 +141,9 @@ pub enum ControlError {
     /// The fast subsystem's Riccati equation failed.
     #[error("LQR gain: {0}")]
     Riccati(#[from] RiccatiError),
+    /// The start-up transition could not be planned.
+    #[error("start-up transition: {0}")]
+    Startup(#[from] PlanError),
 }
 
 /// Measurements available to the controller at a sample instant.
@@ -131,8 +156,8 @@ pub struct Measurement<'a, const N: usize> {
     pub zeta_ddot: Option<&'a [f64; N]>,
 }
 
-/// The composite controller for a free-floating model with N = 3 + NR + NF coordinates and a
-/// fast state of NX = 2·NF.
+/// The composite controller for a free-floating model with N = 3 + NR + NF coordinates, a
+/// fast state of NX = 2·NF and a modal-reference state of NA = 2·NF + 2·NR.
 pub struct CompositeController<
     M,
     const N: usize,
@@ -140,17 +165,22 @@ pub struct CompositeController<
     const NR: usize,
     const NF: usize,
     const NX: usize,
+    const NA: usize,
 > {
     settings: ControllerSettings<NR>,
     tds: Vec<CascadedTd>,
     estimator: Option<(Regression, PayloadEstimator)>,
     network: Option<RbfNetwork<3, NR>>,
     gain: Option<CareSolution<NX, NR>>,
+    reference_gain: Option<(CareSolution<NA, NR>, SMatrix<f64, NF, NR>)>,
+    /// ρ, ρ̇ of the modal-reference LQR.
+    offset: [[f64; NR]; 2],
     ws: JointSpaceWorkspace<N>,
     buffers: RegressionBuffers<N>,
     tick: usize,
     last_tau: [f64; NR],
     theta0: [f64; NR],
+    transition: Option<Transition>,
     _model: std::marker::PhantomData<M>,
 }
 
@@ -161,12 +191,14 @@ impl<
         const NR: usize,
         const NF: usize,
         const NX: usize,
-    > CompositeController<M, N, NV, NR, NF, NX>
+        const NA: usize,
+    > CompositeController<M, N, NV, NR, NF, NX, NA>
 {
-    /// A controller at rest at ζ(0) (the differentiators start at the first measurement).
-    pub fn new(settings: ControllerSettings<NR>, zeta0: &[f64; N]) -> Self {
+    /// A controller at rest at ζ(0) (the differentiators start at the first measurement); a
+    /// shaped start-up is planned here, on the model at the nominal payload.
+    pub fn new(settings: ControllerSettings<NR>, zeta0: &[f64; N]) -> Result<Self, ControlError> {
         assert!(
-            NX == 2 * NF && N == 3 + NV && NV == NR + NF,
+            NX == 2 * NF && NA == 2 * (NF + NR) && N == 3 + NV && NV == NR + NF,
             "controller dimensions"
         );
         let joint = |i: usize| 3 + i;
@@ -193,19 +225,33 @@ impl<
                 n.gamma,
             )
         });
-        CompositeController {
+        let theta0: [f64; NR] = std::array::from_fn(|i| zeta0[3 + i]);
+        let transition = match settings.startup {
+            Startup::Shaped {
+                duration,
+                modes,
+                robust,
+            } => Some(plan_transition::<M, N, NV, NR, NF>(
+                &settings, &theta0, duration, modes, robust,
+            )?),
+            _ => None,
+        };
+        Ok(CompositeController {
             settings,
             tds,
             estimator,
             network,
             gain: None,
+            reference_gain: None,
+            offset: [[0.0; NR]; 2],
             ws: JointSpaceWorkspace::default(),
             buffers: RegressionBuffers::default(),
             tick: 0,
             last_tau: [0.0; NR],
-            theta0: std::array::from_fn(|i| zeta0[3 + i]),
+            theta0,
+            transition,
             _model: std::marker::PhantomData,
-        }
+        })
     }
 
     /// Current payload estimate.
@@ -259,29 +305,73 @@ impl<
         };
         // Slow law, eq. 35.
         let (path, _, _) = desired::<NR>(t);
-        let (theta_d, theta_dot_d, theta_ddot_d) = blended::<NR>(t, s.startup_blend, &self.theta0);
+        let (mut theta_d, mut theta_dot_d, mut theta_ddot_d) = match (&s.startup, &self.transition)
+        {
+            (Startup::Blend { duration }, _) => blended::<NR>(t, *duration, &self.theta0),
+            (Startup::Shaped { .. }, Some(plan)) => shaped::<NR>(t, plan),
+            _ => desired::<NR>(t),
+        };
+        // Modal-reference LQR: the reference moves by ρ so the joints damp the modes.
+        let mut u = [0.0; NR];
+        if let Some(lqr) = s.lqr.as_ref().filter(|l| l.kind == LqrKind::Reference) {
+            if self.reference_gain.is_none() || self.tick.is_multiple_of(lqr.update_every) {
+                let theta: [f64; NR] = std::array::from_fn(|i| meas.zeta[3 + i]);
+                let (a, b, forced) = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat)
+                    .modal_reference_system::<NA>(&mut self.ws, &theta, PATH_OMEGA)
+                    .map_err(|_| ControlError::Model)?;
+                let previous = self.reference_gain.as_ref().map(|(g, _)| g);
+                self.reference_gain = Some((care(&a, &b, lqr, previous)?, forced));
+            }
+            let (gain, forced) = self.reference_gain.as_ref().expect("gain computed above");
+            // Deviation from the modes' forced response to the reference (q = −F θ̈r, and
+            // q̇ = −F θr⃛ = F Ω² θ̇r for the sinusoidal path), like z − z̄ in eq. 45.
+            let qf = -(forced * SVector::<f64, NR>::from(theta_ddot_d));
+            let qf_dot = forced * SVector::<f64, NR>::from(theta_dot_d) * (PATH_OMEGA * PATH_OMEGA);
+            let mut x = SVector::<f64, NA>::zeros();
+            for j in 0..NF {
+                x[j] = meas.zeta[3 + NR + j] - qf[j];
+                x[NF + j] = rate[3 + NR + j] - qf_dot[j];
+            }
+            for i in 0..NR {
+                x[2 * NF + i] = self.offset[0][i];
+                x[2 * NF + NR + i] = self.offset[1][i];
+            }
+            let k = -(gain.k * x);
+            for i in 0..NR {
+                u[i] = k[i];
+                theta_d[i] += self.offset[0][i];
+                theta_dot_d[i] += self.offset[1][i];
+                theta_ddot_d[i] += u[i];
+            }
+        }
         let mut d = Diagnostics::<NR> {
             theta_d: path,
+            theta_r: theta_d,
             m_hat,
             ..Default::default()
         };
-        let mut theta = [0.0; NR];
-        let mut theta_dot = [0.0; NR];
-        for i in 0..NR {
-            theta[i] = meas.zeta[3 + i];
-            theta_dot[i] = rate[3 + i];
-            // Logged against the paper's path; the law tracks the (blended) reference.
-            d.e[i] = theta[i] - path[i];
-            let e = theta[i] - theta_d[i];
-            let e_dot = theta_dot[i] - theta_dot_d[i];
-            d.s[i] = e_dot + s.lambda[i] * e;
-            d.theta_dot_r[i] = theta_dot_d[i] - s.lambda[i] * e;
-            d.theta_ddot_r[i] = theta_ddot_d[i] - s.lambda[i] * e_dot;
-        }
+        let theta: [f64; NR] = std::array::from_fn(|i| meas.zeta[3 + i]);
+        let theta_dot: [f64; NR] = std::array::from_fn(|i| rate[3 + i]);
         let model = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat);
         let sp = model
             .singular_perturbation(&mut self.ws, &theta, &theta_dot)
             .map_err(|_| ControlError::Model)?;
+        let scale = match s.hf_gain_cap {
+            Some(cap) => hf_gain_scale(&sp, &s.lambda, &s.kv, s.period, cap),
+            None => 1.0,
+        };
+        d.gain_scale = scale;
+        let lambda: [f64; NR] = std::array::from_fn(|i| scale * s.lambda[i]);
+        let kv: [f64; NR] = std::array::from_fn(|i| scale * s.kv[i]);
+        for i in 0..NR {
+            // Logged against the paper's path; the law tracks the (blended) reference.
+            d.e[i] = theta[i] - path[i];
+            let e = theta[i] - theta_d[i];
+            let e_dot = theta_dot[i] - theta_dot_d[i];
+            d.s[i] = e_dot + lambda[i] * e;
+            d.theta_dot_r[i] = theta_dot_d[i] - lambda[i] * e;
+            d.theta_ddot_r[i] = theta_ddot_d[i] - lambda[i] * e_dot;
+        }
         if let Some(net) = &mut self.network {
             // Network input x = (θ0, θ1, θ2), measured (eq. 32).
             let x = [meas.zeta[2], meas.zeta[3], meas.zeta[4]];
@@ -298,10 +388,10 @@ impl<
             } else {
                 s.epsilon_m * sgn(d.s[i])
             };
-            d.tau_slow[i] = model_torque[i] + d.f_hat[i] - s.kv[i] * d.s[i] - robust;
+            d.tau_slow[i] = model_torque[i] + d.f_hat[i] - kv[i] * d.s[i] - robust;
         }
         // Fast law, eq. 45 (errata): τ_f = −K L, L = [z − z̄; μ ż], z = q/μ².
-        if let Some(lqr) = &s.lqr {
+        if let Some(lqr) = s.lqr.as_ref().filter(|l| l.kind == LqrKind::Torque) {
             if self.gain.is_none() || self.tick.is_multiple_of(lqr.update_every) {
                 self.gain = Some(lqr_gain(&sp, lqr, self.gain.as_ref())?);
             }
@@ -325,6 +415,11 @@ impl<
             *t = slow + fast;
         }
         self.last_tau = *tau;
+        // ρ over the coming period under the held ρ̈ = u.
+        for (i, &ui) in u.iter().enumerate() {
+            self.offset[0][i] += s.period * (self.offset[1][i] + 0.5 * s.period * ui);
+            self.offset[1][i] += s.period * ui;
+        }
         self.tick += 1;
         Ok(d)
     }
@@ -335,6 +430,7 @@ impl<const NR: usize> Default for Diagnostics<NR> {
         let z = [0.0; NR];
         Diagnostics {
             theta_d: z,
+            theta_r: z,
             e: z,
             s: z,
             m_hat: 0.0,
@@ -343,7 +439,48 @@ impl<const NR: usize> Default for Diagnostics<NR> {
             theta_ddot_r: z,
             tau_slow: z,
             tau_fast: z,
+            gain_scale: 1.0,
         }
+    }
+}
+
+/// The factor α ≤ 1 that keeps ρ(N̄rr (M̄rr αΛ + αKv))·T at or below `cap`.
+fn hf_gain_scale<const NR: usize, const NF: usize>(
+    sp: &SingularPerturbation<NR, NF>,
+    lambda: &[f64; NR],
+    kv: &[f64; NR],
+    period: f64,
+    cap: f64,
+) -> f64 {
+    let g = SMatrix::<f64, NR, NR>::from_fn(|i, j| {
+        sp.m_rr[(i, j)] * lambda[j] + if i == j { kv[i] } else { 0.0 }
+    });
+    let rho = spectral_radius(&(sp.n_rr * g));
+    if rho * period > cap {
+        cap / (rho * period)
+    } else {
+        1.0
+    }
+}
+
+/// Spectral radius: closed form for 2×2, the induced ∞-norm (an upper bound) otherwise.
+fn spectral_radius<const NR: usize>(a: &SMatrix<f64, NR, NR>) -> f64 {
+    if NR == 2 {
+        let (tr, det) = (
+            a[(0, 0)] + a[(1, 1)],
+            a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(1, 0)],
+        );
+        let disc = tr * tr - 4.0 * det;
+        if disc >= 0.0 {
+            let r = disc.sqrt();
+            (0.5 * (tr + r)).abs().max((0.5 * (tr - r)).abs())
+        } else {
+            det.abs().sqrt()
+        }
+    } else {
+        (0..NR)
+            .map(|i| (0..NR).map(|j| a[(i, j)].abs()).sum::<f64>())
+            .fold(0.0, f64::max)
     }
 }
 
@@ -383,6 +520,64 @@ fn blended<const NR: usize>(
     out
 }
 
+/// Ω of the paper's path (rad/s).
+const PATH_OMEGA: f64 = 0.2 * std::f64::consts::PI;
+
+/// The path plus the planned transition's offset δ.
+fn shaped<const NR: usize>(t: f64, plan: &Transition) -> ([f64; NR], [f64; NR], [f64; NR]) {
+    let (mut p, mut v, mut a) = desired::<NR>(t);
+    for i in 0..NR {
+        let (d, d1, d2) = plan.offset(i, t);
+        p[i] += d;
+        v[i] += d1;
+        a[i] += d2;
+    }
+    (p, v, a)
+}
+
+/// The paper's path on the first two joints (zero on any others), as sinusoids.
+fn sinusoidal_path(nr: usize) -> SinusoidalPath {
+    let mut path = SinusoidalPath::paper();
+    path.offset.resize(nr, 0.0);
+    path.amplitude.resize(nr, 0.0);
+    path.phase.resize(nr, 0.0);
+    path.offset.truncate(nr);
+    path.amplitude.truncate(nr);
+    path.phase.truncate(nr);
+    path
+}
+
+/// Plans the shaped start-up on the lowest `modes` held-joint frequencies of the model at the
+/// nominal payload, taken halfway between θ(0) and where the transition joins the path.
+fn plan_transition<
+    M: GeneratedModel<N>,
+    const N: usize,
+    const NV: usize,
+    const NR: usize,
+    const NF: usize,
+>(
+    settings: &ControllerSettings<NR>,
+    theta0: &[f64; NR],
+    duration: f64,
+    modes: usize,
+    robust: bool,
+) -> Result<Transition, ControlError> {
+    let (end, _, _) = desired::<NR>(duration);
+    let mid: [f64; NR] = std::array::from_fn(|i| 0.5 * (theta0[i] + end[i]));
+    let model = JointSpaceModel::<M, N, NV, NR, NF>::new(settings.nominal_payload);
+    let w = model
+        .held_joint_frequencies(&mut JointSpaceWorkspace::default(), &mid)
+        .map_err(|_| ControlError::Model)?;
+    let path = sinusoidal_path(NR);
+    Ok(Transition::plan(
+        &path,
+        theta0,
+        duration,
+        &w[..modes.min(NF)],
+        robust,
+    )?)
+}
+
 fn desired<const NR: usize>(t: f64) -> ([f64; NR], [f64; NR], [f64; NR]) {
     let (p, v, a) = paper_path(t);
     let mut out = ([0.0; NR], [0.0; NR], [0.0; NR]);
@@ -417,11 +612,21 @@ fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
     previous: Option<&CareSolution<NX, NR>>,
 ) -> Result<CareSolution<NX, NR>, RiccatiError> {
     let (a, b) = sp.fast_system::<NX>();
+    care(&a, &b, lqr, previous)
+}
+
+/// The LQR gain of (A, B) with the diagonal weights of `lqr`, warm-started when possible.
+fn care<const NX: usize, const NR: usize>(
+    a: &SMatrix<f64, NX, NX>,
+    b: &SMatrix<f64, NX, NR>,
+    lqr: &LqrSettings,
+    previous: Option<&CareSolution<NX, NR>>,
+) -> Result<CareSolution<NX, NR>, RiccatiError> {
     let q = SMatrix::<f64, NX, NX>::from_fn(|i, j| if i == j { lqr.q[i] } else { 0.0 });
     let r = SMatrix::<f64, NR, NR>::from_fn(|i, j| if i == j { lqr.r[i] } else { 0.0 });
     match previous {
-        Some(p) => solve_care_warm(&a, &b, &q, &r, p).or_else(|_| solve_care(&a, &b, &q, &r)),
-        None => solve_care(&a, &b, &q, &r),
+        Some(p) => solve_care_warm(a, b, &q, &r, p).or_else(|_| solve_care(a, b, &q, &r)),
+        None => solve_care(a, b, &q, &r),
     }
 }
 

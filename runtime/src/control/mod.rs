@@ -6,5 +6,6 @@ pub mod composite;
 pub mod payload_estimator;
 pub mod rbf_network;
 pub mod reference;
+pub mod startup;
 
 pub use composite::{CompositeController, ControllerSettings, Diagnostics};
