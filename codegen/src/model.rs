@@ -8,6 +8,18 @@ use std::path::{Path, PathBuf};
 pub const MAX_MODES: usize = 6;
 /// Most links a chain may have.
 pub const MAX_LINKS: usize = 8;
+/// Shortest link accepted (m).
+pub const MIN_LENGTH: f64 = 1e-3;
+/// Longest link, and largest base joint offset, accepted (m).
+pub const MAX_LENGTH: f64 = 1e3;
+/// Largest base or hub mass accepted (kg).
+pub const MAX_MASS: f64 = 1e9;
+/// Largest base moment of inertia accepted (kg·m²).
+pub const MAX_INERTIA: f64 = 1e12;
+/// Largest linear density accepted (kg/m).
+pub const MAX_DENSITY: f64 = 1e6;
+/// Largest flexural rigidity accepted (N·m²).
+pub const MAX_FLEXURAL_RIGIDITY: f64 = 1e12;
 
 /// How the base moves.
 #[derive(Clone, Debug, PartialEq)]
@@ -101,14 +113,17 @@ pub struct ModelError {
 }
 
 impl fmt::Display for ModelError {
+    /// `file:line: field: message` on one line: line breaks inside the parts (a quoted key
+    /// holding a newline, say) are written as escapes.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (file, field, message) = (
+            single_line(&self.file),
+            single_line(&self.field),
+            single_line(&self.message),
+        );
         match self.line {
-            Some(line) => write!(
-                f,
-                "{}:{}: {}: {}",
-                self.file, line, self.field, self.message
-            ),
-            None => write!(f, "{}: {}: {}", self.file, self.field, self.message),
+            Some(line) => write!(f, "{file}:{line}: {field}: {message}"),
+            None => write!(f, "{file}: {field}: {message}"),
         }
     }
 }
@@ -159,11 +174,11 @@ impl Model {
             field: "<file>".into(),
             message: format!("cannot read: {e}"),
         })?;
+        // A stem that is not UTF-8 becomes lossy text, which the name check then rejects.
         let name = path
             .file_stem()
-            .and_then(|s| s.to_str())
-            .unwrap_or("model")
-            .to_string();
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
         Model::from_str(&text, &file, &name, path)
     }
 
@@ -178,18 +193,16 @@ impl Model {
             .map_err(|e| {
                 let path = e.path().to_string();
                 let inner = e.into_inner();
-                let line = inner.span().map(|s| line_of(text, s.start));
-                let syntax = path.is_empty() || path == ".";
-                let message = one_line(inner.message());
+                let line = inner
+                    .span()
+                    .map(|s| line_of(text, s.start))
+                    .or_else(|| locate(text, &path));
+                let (field, message) = schema_field(&path, one_line(inner.message()));
                 ModelError {
                     file: file.to_string(),
                     line,
-                    field: if syntax { "<toml>".to_string() } else { path },
-                    message: if syntax {
-                        format!("invalid TOML: {message}")
-                    } else {
-                        message
-                    },
+                    field,
+                    message,
                 }
             })?;
         let err = |field: String, message: String| ModelError {
@@ -204,26 +217,40 @@ impl Model {
                 format!("model name {name:?} must be lowercase letters, digits and '_', starting with a letter"),
             ));
         }
-        let positive = |field: &str, v: f64| -> Result<f64, ModelError> {
-            if v.is_finite() && v > 0.0 {
+        // Finite and bounded: beyond these bounds the derived constants (β⁴, ρl³, …)
+        // overflow. `strict`: the lower bound itself is excluded.
+        let bounded = |field: &str, v: f64, lo: f64, strict: bool, hi: f64, unit: &str| {
+            let low_ok = if strict { v > lo } else { v >= lo };
+            if v.is_finite() && low_ok && v <= hi {
                 Ok(v)
             } else {
+                let op = if strict { ">" } else { ">=" };
+                let lo = if lo == 0.0 {
+                    "0".to_string()
+                } else {
+                    format!("{lo:e}")
+                };
                 Err(err(
                     field.into(),
-                    format!("must be a finite number > 0, got {v}"),
+                    format!("must be a finite number {op} {lo} and <= {hi:e} ({unit}), got {v:?}"),
                 ))
             }
         };
-        let non_negative = |field: &str, v: f64| -> Result<f64, ModelError> {
-            if v.is_finite() && v >= 0.0 {
-                Ok(v)
-            } else {
-                Err(err(
-                    field.into(),
-                    format!("must be a finite number >= 0, got {v}"),
-                ))
+        let positive =
+            |field: &str, v: f64, hi: f64, unit: &str| bounded(field, v, 0.0, true, hi, unit);
+        let non_negative =
+            |field: &str, v: f64, hi: f64, unit: &str| bounded(field, v, 0.0, false, hi, unit);
+        if let Some(d) = &raw.description {
+            if let Some(c) = d.chars().find(|&c| breaks_a_line(c)) {
+                return Err(err(
+                    "description".into(),
+                    format!(
+                        "must be one line of text without control characters, found U+{:04X}",
+                        c as u32
+                    ),
+                ));
             }
-        };
+        }
         let kind = match raw.base.kind {
             RawBaseKind::FreeFloating => {
                 let mass = raw.base.mass.ok_or_else(|| {
@@ -239,8 +266,8 @@ impl Model {
                     )
                 })?;
                 BaseKind::FreeFloating {
-                    mass: positive("base.mass", mass)?,
-                    inertia: positive("base.inertia", inertia)?,
+                    mass: positive("base.mass", mass, MAX_MASS, "kg")?,
+                    inertia: positive("base.inertia", inertia, MAX_INERTIA, "kg·m²")?,
                 }
             }
             RawBaseKind::Fixed => {
@@ -260,7 +287,12 @@ impl Model {
         };
         let base = Base {
             kind,
-            joint_offset: non_negative("base.joint_offset", raw.base.joint_offset)?,
+            joint_offset: non_negative(
+                "base.joint_offset",
+                raw.base.joint_offset,
+                MAX_LENGTH,
+                "m",
+            )?,
         };
         if raw.links.is_empty() {
             return Err(err(
@@ -269,17 +301,21 @@ impl Model {
             ));
         }
         if raw.links.len() > MAX_LINKS {
-            return Err(err(
-                "links".into(),
-                format!("{} links; at most {MAX_LINKS} are allowed", raw.links.len()),
-            ));
+            return Err(ModelError {
+                // The first table past the limit.
+                line: locate(text, &format!("links[{MAX_LINKS}]")),
+                ..err(
+                    "links".into(),
+                    format!("{} links; at most {MAX_LINKS} are allowed", raw.links.len()),
+                )
+            });
         }
         let mut links = Vec::with_capacity(raw.links.len());
         for (i, l) in raw.links.iter().enumerate() {
             let f = |name: &str| format!("links[{i}].{name}");
-            let length = positive(&f("length"), l.length)?;
-            let density = positive(&f("density"), l.density)?;
-            let hub_mass = non_negative(&f("hub_mass"), l.hub_mass.unwrap_or(0.0))?;
+            let length = bounded(&f("length"), l.length, MIN_LENGTH, false, MAX_LENGTH, "m")?;
+            let density = positive(&f("density"), l.density, MAX_DENSITY, "kg/m")?;
+            let hub_mass = non_negative(&f("hub_mass"), l.hub_mass.unwrap_or(0.0), MAX_MASS, "kg")?;
             let (flexural_rigidity, modes) = match l.boundary {
                 Boundary::Rigid => {
                     if l.flexural_rigidity.is_some() {
@@ -303,7 +339,7 @@ impl Model {
                             "required for a flexible link (N·m², > 0)".into(),
                         )
                     })?;
-                    let ei = positive(&f("flexural_rigidity"), ei)?;
+                    let ei = positive(&f("flexural_rigidity"), ei, MAX_FLEXURAL_RIGIDITY, "N·m²")?;
                     let modes = l.modes.ok_or_else(|| {
                         err(
                             f("modes"),
@@ -371,61 +407,103 @@ fn is_valid_name(name: &str) -> bool {
         && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
 }
 
+/// Characters that would end or garble a `//!` line of the generated crate: control
+/// characters, Unicode line and paragraph separators, and bidirectional overrides (which
+/// rustc rejects in comments).
+fn breaks_a_line(c: char) -> bool {
+    c.is_control()
+        || matches!(c, '\u{2028}' | '\u{2029}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}')
+}
+
+/// A multi-line message of the TOML parser as one line, its lines joined by "; ".
 fn one_line(message: &str) -> String {
-    message.split_whitespace().collect::<Vec<_>>().join(" ")
+    message
+        .lines()
+        .map(|l| l.split_whitespace().collect::<Vec<_>>().join(" "))
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("; ")
 }
 
+/// The field and message of a deserialization error at serde path `path`: a missing key is
+/// named itself (serde reports it at its table), an error at the root is a syntax error
+/// (`<toml>`). The same rule as the runtime's scenario files.
+fn schema_field(path: &str, message: String) -> (String, String) {
+    let root = path.is_empty() || path == ".";
+    let missing = message
+        .strip_prefix("missing field `")
+        .and_then(|m| m.split('`').next())
+        .map(str::to_string);
+    match missing {
+        Some(key) if root => (key, message),
+        Some(key) => (format!("{path}.{key}"), message),
+        None if root => ("<toml>".to_string(), format!("invalid TOML: {message}")),
+        None => (path.to_string(), message),
+    }
+}
+
+/// `s` with every line break written as an escape, so a message stays on one line.
+fn single_line(s: &str) -> std::borrow::Cow<'_, str> {
+    let breaks = |c: char| {
+        matches!(
+            c,
+            '\n' | '\r' | '\u{b}' | '\u{c}' | '\u{85}' | '\u{2028}' | '\u{2029}'
+        )
+    };
+    if !s.contains(breaks) {
+        return s.into();
+    }
+    s.chars()
+        .map(|c| {
+            if breaks(c) {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect::<String>()
+        .into()
+}
+
+/// 1-based line of a byte offset (offsets inside a character count as that character's line).
 fn line_of(text: &str, offset: usize) -> usize {
-    text[..offset.min(text.len())].matches('\n').count() + 1
+    let end = offset.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+        + 1
 }
 
-/// Best-effort line of a dotted field path such as `links[1].density`.
+/// Line of a dotted field path (`links[1].density`), from the document's spans: the field
+/// itself, else the nearest enclosing table or array element that exists. The same method
+/// as the runtime's scenario files (`flexarm::input_file::Source::locate`).
 fn locate(text: &str, field: &str) -> Option<usize> {
-    let (table, key) = match field.split_once('.') {
-        Some((t, k)) => (t, k),
-        None => (field, ""),
-    };
-    let (table, index) = match table.split_once('[') {
-        Some((t, rest)) => (t, rest.trim_end_matches(']').parse::<usize>().ok()),
-        None => (table, None),
-    };
-    let lines: Vec<&str> = text.lines().collect();
-    let header = |l: &str| {
-        let t = l.trim();
-        match index {
-            Some(_) => {
-                t.starts_with("[[")
-                    && t.trim_start_matches('[').trim_end_matches(']').trim() == table
-            }
-            None => {
-                t.starts_with('[')
-                    && t.trim_start_matches('[').trim_end_matches(']').trim() == table
-            }
+    let doc = toml_edit::ImDocument::parse(text).ok()?;
+    let mut item = doc.as_item();
+    let mut last_span = None;
+    'path: for segment in field.split('.') {
+        let (key, indices) = match segment.find('[') {
+            Some(p) => (&segment[..p], &segment[p..]),
+            None => (segment, ""),
+        };
+        if !key.is_empty() {
+            item = match item.get(key) {
+                Some(i) => i,
+                None => break,
+            };
+            last_span = item.span().or(last_span);
         }
-    };
-    let mut start = None;
-    let mut seen = 0;
-    for (n, l) in lines.iter().enumerate() {
-        if header(l) {
-            if index.is_none_or(|i| i == seen) {
-                start = Some(n);
-                break;
-            }
-            seen += 1;
+        for idx in indices.split('[').filter(|s| !s.is_empty()) {
+            let Ok(i) = idx.trim_end_matches(']').parse::<usize>() else {
+                break 'path;
+            };
+            item = match item.get(i) {
+                Some(x) => x,
+                None => break 'path,
+            };
+            last_span = item.span().or(last_span);
         }
     }
-    let start = start?;
-    if key.is_empty() {
-        return Some(start + 1);
-    }
-    for (n, l) in lines.iter().enumerate().skip(start + 1) {
-        let t = l.trim();
-        if t.starts_with('[') {
-            break;
-        }
-        if t.split('=').next().map(str::trim) == Some(key) {
-            return Some(n + 1);
-        }
-    }
-    Some(start + 1)
+    last_span.map(|s| line_of(text, s.start))
 }

@@ -47,16 +47,16 @@ pub fn run(root: &Path) -> ExitCode {
     let _ = std::fs::remove_dir_all(&dir);
     match result {
         Ok(compile) => {
-            println!("{MODEL}: {} coordinates", model.dof());
-            println!(
+            say!("{MODEL}: {} coordinates", model.dof());
+            say!(
                 "  generation: {:.1} ms (this build profile)",
                 generation.as_secs_f64() * 1e3
             );
-            println!(
+            say!(
                 "  release compile of the generated crate: {:.1} s",
                 compile.as_secs_f64()
             );
-            println!("  generated lines: {}", krate.dynamics_rs.lines().count());
+            say!("  generated lines: {}", krate.dynamics_rs.lines().count());
             ExitCode::SUCCESS
         }
         Err(e) => {

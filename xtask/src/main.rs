@@ -3,33 +3,42 @@
 //!
 //! Exit codes: 0 success, 1 stale generated files (with `--check`), 2 bad input.
 
+/// `println!` that ignores a closed stdout (`cargo xtask regenerate | head`): the report is
+/// for people, the generated files are what counts, and `println!` would panic.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod bench_compile;
 mod regenerate;
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask regenerate [--check] [--model PATH --out DIR]\n       cargo xtask bench-compile";
+const USAGE: &str =
+    "usage: cargo xtask regenerate [--check] [--model PATH --out DIR], or cargo xtask bench-compile";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    // Bad arguments: one line (what is wrong; the usage), exit code 2.
+    let bad = |message: String| {
+        eprintln!("error: {message}; {USAGE}");
+        ExitCode::from(2)
+    };
     match args.first().map(String::as_str) {
         Some("regenerate") => match regenerate::Options::parse(&args[1..]) {
             Ok(opts) => regenerate::run(&opts),
-            Err(message) => {
-                eprintln!("error: {message}\n{USAGE}");
-                ExitCode::from(2)
-            }
+            Err(message) => bad(message),
         },
-        Some("bench-compile") if args.len() == 1 => {
-            bench_compile::run(&regenerate::workspace_root())
-        }
-        Some(other) => {
-            eprintln!("error: unknown task {other:?}\n{USAGE}");
-            ExitCode::from(2)
-        }
-        None => {
-            eprintln!("{USAGE}");
-            ExitCode::from(2)
-        }
+        Some("bench-compile") => match args.get(1) {
+            None => bench_compile::run(&regenerate::workspace_root()),
+            Some(extra) => bad(format!("bench-compile takes no arguments, got {extra:?}")),
+        },
+        Some(other) => bad(format!(
+            "unknown task {other:?}; allowed: regenerate, bench-compile"
+        )),
+        None => bad("no task given; allowed: regenerate, bench-compile".into()),
     }
 }

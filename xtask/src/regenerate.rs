@@ -22,18 +22,18 @@ impl Options {
             match a.as_str() {
                 "--check" => check = true,
                 "--model" => {
-                    model = Some(
+                    model = Some(PathBuf::from(
                         it.next()
-                            .ok_or("--model needs a path to a model file")?
-                            .into(),
-                    )
+                            .filter(|v| !v.is_empty())
+                            .ok_or("--model needs a path to a model file")?,
+                    ))
                 }
                 "--out" => {
-                    out = Some(
+                    out = Some(PathBuf::from(
                         it.next()
-                            .ok_or("--out needs a directory for the generated crate")?
-                            .into(),
-                    )
+                            .filter(|v| !v.is_empty())
+                            .ok_or("--out needs a directory for the generated crate")?,
+                    ))
                 }
                 other => {
                     return Err(format!(
@@ -60,10 +60,50 @@ pub fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
+/// Why `dir` cannot hold a generated crate without even trying: it, or the nearest of its
+/// ancestors that exists, is not a directory.
+fn unusable_out_dir(dir: &Path) -> Option<String> {
+    let existing = dir.ancestors().find(|a| a.exists())?;
+    if existing.is_dir() {
+        None
+    } else if existing == dir {
+        Some("exists and is not a directory".into())
+    } else {
+        Some(format!("{} is not a directory", existing.display()))
+    }
+}
+
+/// `s` with control characters and bidirectional overrides escaped, for the model path
+/// written into the generated files' header comments.
+fn printable(s: &str) -> String {
+    s.chars()
+        .map(|c| {
+            if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}') {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// Runs the task.
 pub fn run(opts: &Options) -> ExitCode {
+    if let Some((_, out)) = &opts.single {
+        if let Some(why) = unusable_out_dir(out) {
+            eprintln!(
+                "error: --out {}: {why}; give a directory for the generated crate (created if missing)",
+                printable(&out.display().to_string())
+            );
+            return ExitCode::from(2);
+        }
+    }
     let jobs: Vec<(PathBuf, String, PathBuf)> = match &opts.single {
-        Some((model, out)) => vec![(model.clone(), model.display().to_string(), out.clone())],
+        Some((model, out)) => vec![(
+            model.clone(),
+            printable(&model.display().to_string()),
+            out.clone(),
+        )],
         None => {
             let root = workspace_root();
             let models = root.join("models");
@@ -103,13 +143,13 @@ pub fn run(opts: &Options) -> ExitCode {
         let start = Instant::now();
         let (_, krate) = generate(&model, source);
         let elapsed = start.elapsed();
-        println!(
+        say!(
             "{source}: {} coordinates, generated in {:.1} ms",
             model.dof(),
             elapsed.as_secs_f64() * 1e3
         );
         for (name, c) in &krate.counts {
-            println!(
+            say!(
                 "  {name:>2}: {:>4} adds, {:>4} muls, {:>2} trig ({} ops after CSE)",
                 c.adds,
                 c.muls,

@@ -1,14 +1,15 @@
 //! The `flexarm` command line.
 //!
 //! Exit codes: 0 success, 1 a run that failed (divergence, singular matrix, output error),
-//! 2 bad input (clap's usage errors included).
+//! 2 bad input (clap's usage errors included), each with one line on stderr.
 
-use clap::{Parser, Subcommand};
+use clap::error::ErrorKind;
+use clap::{CommandFactory, Parser, Subcommand};
 use flexarm::scenario::Scenario;
 use flexarm::simulate::{self, SimError};
 use flexarm::{eval, models, with_model};
-use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::io::{IsTerminal, Write as _};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -34,7 +35,8 @@ enum Command {
             long,
             value_delimiter = ',',
             allow_hyphen_values = true,
-            required = true
+            required = true,
+            value_parser = number
         )]
         zeta: Vec<f64>,
         /// Generalized velocities ζ̇, comma-separated.
@@ -42,7 +44,8 @@ enum Command {
             long = "zeta-dot",
             value_delimiter = ',',
             allow_hyphen_values = true,
-            required = true
+            required = true,
+            value_parser = number
         )]
         zeta_dot: Vec<f64>,
     },
@@ -56,7 +59,7 @@ enum Command {
         #[arg(long, default_value = "scenarios")]
         scenarios: PathBuf,
         /// Cap every run's simulated duration (s), for quick looks.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number)]
         duration: Option<f64>,
     },
     /// Simulate a scenario file; writes DIR/trajectory.csv and DIR/summary.json.
@@ -69,7 +72,93 @@ enum Command {
     },
 }
 
-fn simulate(path: &std::path::Path, out: &std::path::Path) -> ExitCode {
+/// A number argument (NaN and infinities pass here and are rejected with the argument's
+/// meaning by the command).
+fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse()
+        .map_err(|_| "not a number; give decimal numbers such as 0.5 or -1e-3".to_string())
+}
+
+/// Bad command-line input: one line naming the argument and what is allowed, exit code 2.
+fn bad_argument(arg: &str, value: &Path, why: &str, allowed: &str) -> ExitCode {
+    eprintln!("error: {arg} {}: {why}; {allowed}", value.display());
+    ExitCode::from(2)
+}
+
+/// Why an output directory cannot be used without even trying: it, or the nearest of its
+/// ancestors that exists, is not a directory.
+fn unusable_out_dir(dir: &Path) -> Option<String> {
+    let existing = dir.ancestors().find(|a| a.exists())?;
+    if existing.is_dir() {
+        None
+    } else if existing == dir {
+        Some("exists and is not a directory".into())
+    } else {
+        Some(format!("{} is not a directory", existing.display()))
+    }
+}
+
+/// clap's error (usage, unknown argument, invalid value) as one line: what is wrong, its
+/// tips and the usage of the command concerned.
+fn one_line_usage_error(e: &clap::Error) -> String {
+    let allowed = "allowed commands: eval, reproduce, simulate (flexarm --help)";
+    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+        // A bare `flexarm`: clap would print the whole help.
+        return format!("no command given; {allowed}");
+    }
+    let rendered = e.render().to_string();
+    let mut lines = rendered.lines();
+    let mut message = lines
+        .next()
+        .unwrap_or_default()
+        .trim()
+        .trim_start_matches("error: ")
+        .to_string();
+    let (mut listed, mut tips, mut usage) = (Vec::new(), Vec::new(), None);
+    for line in lines.map(str::trim) {
+        if line.is_empty() || line.starts_with("For more information") {
+            continue;
+        }
+        if let Some(u) = line.strip_prefix("Usage: ") {
+            usage = Some(u.to_string());
+        } else if line.starts_with("tip:") {
+            tips.push(line.to_string());
+        } else {
+            listed.push(line.to_string());
+        }
+    }
+    if !listed.is_empty() {
+        message = format!("{} {}", message, listed.join(", "));
+    }
+    for t in tips {
+        message = format!("{message}; {t}");
+    }
+    // The command, when the first argument names one (there are no global options).
+    let named = std::env::args()
+        .nth(1)
+        .filter(|a| ["eval", "reproduce", "simulate"].contains(&a.as_str()));
+    match (e.kind(), named, usage) {
+        (ErrorKind::InvalidSubcommand | ErrorKind::MissingSubcommand, _, _) => {
+            format!("{message}; {allowed}")
+        }
+        (_, _, Some(u)) if u != "flexarm <COMMAND>" => format!("{message}; usage: {u}"),
+        (_, Some(sub), _) => {
+            let mut cli = Cli::command();
+            cli.build();
+            match cli.find_subcommand_mut(&sub) {
+                Some(c) => {
+                    let u = c.render_usage().to_string();
+                    format!("{message}; {}", u.trim().replacen("Usage: ", "usage: ", 1))
+                }
+                None => message,
+            }
+        }
+        _ => format!("{message}; usage: flexarm eval|reproduce|simulate ... (flexarm --help)"),
+    }
+}
+
+fn simulate(path: &Path, out: &Path) -> ExitCode {
     let scenario = match Scenario::from_file(path) {
         Ok(s) => s,
         Err(e) => {
@@ -77,6 +166,14 @@ fn simulate(path: &std::path::Path, out: &std::path::Path) -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    if let Some(why) = unusable_out_dir(out) {
+        return bad_argument(
+            "--out",
+            out,
+            &why,
+            "give a directory for trajectory.csv and summary.json (created if missing)",
+        );
+    }
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(scenario.samples as u64)
     } else {
@@ -114,20 +211,44 @@ fn simulate(path: &std::path::Path, out: &std::path::Path) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-fn reproduce(
-    scenarios: &std::path::Path,
-    out: &std::path::Path,
-    duration: Option<f64>,
-) -> ExitCode {
+fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
+    const PROFILES: [&str; 2] = ["paper", "improved"];
     if let Some(d) = duration {
         if !(d.is_finite() && d > 0.0) {
             eprintln!("error: --duration: must be a time in s > 0, got {d}");
             return ExitCode::from(2);
         }
     }
+    let allowed =
+        "give the directory holding the profile directories paper/ and improved/ of scenario files";
+    if !scenarios.is_dir() {
+        return bad_argument("--scenarios", scenarios, "not a directory", allowed);
+    }
+    let runs: usize = PROFILES
+        .iter()
+        .map(|p| scenarios.join(p))
+        .filter(|d| d.is_dir())
+        .map(|d| flexarm::reproduce::profile_runs(&d).map_or(0, |r| r.len()))
+        .sum();
+    if runs == 0 {
+        return bad_argument(
+            "--scenarios",
+            scenarios,
+            "no scenario file (*.toml) in its paper/ or improved/",
+            allowed,
+        );
+    }
+    if let Some(why) = unusable_out_dir(out) {
+        return bad_argument(
+            "--out",
+            out,
+            &why,
+            "give a directory for the results (created if missing)",
+        );
+    }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let start = std::time::Instant::now();
-    match flexarm::reproduce::reproduce(scenarios, &["paper", "improved"], out, threads, duration) {
+    match flexarm::reproduce::reproduce(scenarios, &PROFILES, out, threads, duration) {
         Ok(all) => {
             let runs: usize = all.values().map(|p| p.len()).sum();
             eprintln!(
@@ -149,7 +270,17 @@ fn reproduce(
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("error: {}", one_line_usage_error(&e));
+            return ExitCode::from(2);
+        }
+    };
     match cli.command {
         Command::Simulate { scenario, out } => simulate(&scenario, &out),
         Command::Reproduce {
@@ -177,17 +308,51 @@ fn main() -> ExitCode {
                     eprintln!("error: {e}");
                     ExitCode::from(2)
                 }
-                Some(Ok(ev)) => match serde_json::to_string(&ev) {
-                    Ok(json) => {
-                        println!("{json}");
-                        ExitCode::SUCCESS
+                Some(Ok(ev)) => {
+                    if let Some((arg, what)) = overflow(&ev) {
+                        eprintln!(
+                            "error: {arg}: the matrices overflow at this state ({what}); give smaller values"
+                        );
+                        return ExitCode::from(2);
                     }
-                    Err(e) => {
-                        eprintln!("error: cannot serialise the result: {e}");
-                        ExitCode::from(1)
+                    match serde_json::to_string(&ev) {
+                        Ok(json) => {
+                            // Not println!, which panics on a closed pipe.
+                            let mut stdout = std::io::stdout().lock();
+                            match writeln!(stdout, "{json}").and_then(|()| stdout.flush()) {
+                                Ok(()) => ExitCode::SUCCESS,
+                                Err(e) => {
+                                    eprintln!("error: cannot write the result to stdout: {e}");
+                                    ExitCode::from(1)
+                                }
+                            }
+                        }
+                        Err(e) => {
+                            eprintln!("error: cannot serialise the result: {e}");
+                            ExitCode::from(1)
+                        }
                     }
-                },
+                }
             }
         }
     }
+}
+
+/// The first non-finite matrix entry of an evaluation, with the argument that caused it:
+/// M0, Cm depend on ζ only, H0, CH on ζ and ζ̇.
+fn overflow(ev: &eval::Evaluation) -> Option<(&'static str, String)> {
+    let matrices = [
+        ("M0", &ev.m0, "--zeta"),
+        ("Cm", &ev.cm, "--zeta"),
+        ("H0", &ev.h0, "--zeta, --zeta-dot"),
+        ("CH", &ev.ch, "--zeta, --zeta-dot"),
+    ];
+    for (name, m, arg) in matrices {
+        for (i, row) in m.iter().enumerate() {
+            if let Some(j) = row.iter().position(|x| !x.is_finite()) {
+                return Some((arg, format!("{name}[{i}][{j}] = {}", row[j])));
+            }
+        }
+    }
+    None
 }

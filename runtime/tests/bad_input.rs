@@ -1,0 +1,1006 @@
+//! Every class of bad input to `flexarm` listed in `docs/bad-input.md`, one test per row:
+//! the exit code (2 for bad input, 1 for a run that fails), one line on stderr that names
+//! the file or argument, the field and what is allowed, no panic, and nothing written to
+//! the output directory.
+//!
+//! Each command runs in a fresh temporary directory with relative paths, so the messages are
+//! the ones the table shows. With `BAD_INPUT_TABLE=1` (and `--nocapture`) each test prints
+//! its row's message, to refresh the table.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+/// A short open-loop scenario that runs (the base every scenario row edits).
+const GOOD: &str = r#"model = "shen2023"
+duration = 0.1
+control_rate = 1000.0
+output_rate = 100.0
+
+[plant]
+payload = 1.5
+
+[integrator]
+kind = "rk4"
+
+[input]
+kind = "sinusoid"
+amplitude = [2.0, 0.5]
+frequency = [1.0, 2.0]
+"#;
+
+const ZETA: &str = "0,0,0.1,0.5,-0.3,0.01,0,0.1,0";
+const ZETA_DOT: &str = "0,0,0,0.1,0.2,0,0,0,0";
+
+/// Runs `flexarm args` in `dir`.
+fn flexarm_in(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .current_dir(dir)
+        .args(args)
+        .output()
+        .expect("run flexarm")
+}
+
+/// Files and directories under `dir`, recursively (to show that nothing was written).
+fn tree(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Ok(rd) = std::fs::read_dir(dir) {
+        for e in rd.flatten() {
+            out.push(e.path().display().to_string());
+            if e.path().is_dir() {
+                out.extend(tree(&e.path()));
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Asserts the outcome of one row: `code`, one line beginning with `error: ` that holds
+/// every needle, no panic, no stdout, and the directory `dir` exactly as before (`before`).
+fn assert_row(row: &str, o: &Output, code: i32, needles: &[&str], dir: &Path, before: &[String]) {
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    if std::env::var_os("BAD_INPUT_TABLE").is_some() {
+        eprintln!(
+            "ROW\t{row}\t{}\t{}",
+            o.status.code().unwrap_or(-1),
+            stderr.trim_end()
+        );
+    }
+    assert_eq!(o.status.code(), Some(code), "{row}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{row}: {stderr}");
+    assert_eq!(
+        stderr.trim_end().lines().count(),
+        1,
+        "{row}: one line expected: {stderr}"
+    );
+    assert!(stderr.starts_with("error: "), "{row}: {stderr}");
+    for n in needles {
+        assert!(stderr.contains(n), "{row}: expected {n:?} in {stderr}");
+    }
+    assert!(o.stdout.is_empty(), "{row}: nothing on stdout");
+    assert_eq!(tree(dir), before, "{row}: nothing is written");
+}
+
+/// `flexarm args` in a temporary directory prepared by `setup`; asserts the row.
+fn cli_row(row: &str, setup: &dyn Fn(&Path), args: &[&str], code: i32, needles: &[&str]) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    setup(dir.path());
+    let before = tree(dir.path());
+    let o = flexarm_in(dir.path(), args);
+    assert_row(row, &o, code, needles, dir.path(), &before);
+}
+
+/// `flexarm simulate scenario.toml --out out` on `text`; asserts exit code 2 and the needles,
+/// the message beginning with the file and its line.
+fn scenario_row(row: &str, text: &str, needles: &[&str]) {
+    let mut all = vec!["error: scenario.toml:"];
+    all.extend_from_slice(needles);
+    cli_row(
+        row,
+        &|d| std::fs::write(d.join("scenario.toml"), text).expect("write scenario"),
+        &["simulate", "scenario.toml", "--out", "out"],
+        2,
+        &all,
+    );
+}
+
+/// GOOD with one edit, asserting that the edit applies.
+fn good_with(from: &str, to: &str) -> String {
+    assert!(GOOD.contains(from), "{from:?} not in the base scenario");
+    GOOD.replacen(from, to, 1)
+}
+
+/// The paper's W-ANN scenario with one edit, asserting that the edit applies.
+fn paper_with(from: &str, to: &str) -> String {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+    )
+    .expect("paper scenario");
+    assert!(text.contains(from), "{from:?} not in w-ann-dm5.toml");
+    text.replacen(from, to, 1)
+}
+
+fn nothing(_: &Path) {}
+
+// ---------------------------------------------------------------- scenario files
+
+#[test]
+fn scenario_missing_file() {
+    cli_row(
+        "scenario_missing_file",
+        &nothing,
+        &["simulate", "missing.toml", "--out", "out"],
+        2,
+        &["missing.toml: <file>: cannot read", "No such file"],
+    );
+}
+
+#[test]
+fn scenario_directory_instead_of_file() {
+    cli_row(
+        "scenario_directory_instead_of_file",
+        &|d| std::fs::create_dir(d.join("scenarios")).expect("mkdir"),
+        &["simulate", "scenarios", "--out", "out"],
+        2,
+        &["scenarios: <file>: cannot read", "directory"],
+    );
+}
+
+#[test]
+fn scenario_not_utf8() {
+    cli_row(
+        "scenario_not_utf8",
+        &|d| std::fs::write(d.join("scenario.toml"), b"model = \"\xff\xfe\"\n").expect("write"),
+        &["simulate", "scenario.toml", "--out", "out"],
+        2,
+        &["scenario.toml: <file>: cannot read", "UTF-8"],
+    );
+}
+
+#[test]
+fn scenario_malformed_toml() {
+    scenario_row(
+        "scenario_malformed_toml",
+        &good_with("duration = 0.1", "duration = 0.1 s"),
+        &["scenario.toml:2:", "<toml>: invalid TOML"],
+    );
+}
+
+#[test]
+fn scenario_truncated() {
+    let cut = GOOD.find("[integrator]").expect("table") + "[integ".len();
+    scenario_row(
+        "scenario_truncated",
+        &GOOD[..cut],
+        &["<toml>: invalid TOML"],
+    );
+}
+
+#[test]
+fn scenario_duplicate_table() {
+    scenario_row(
+        "scenario_duplicate_table",
+        &format!("{GOOD}\n[plant]\npayload = 2.0\n"),
+        &["<toml>: invalid TOML", "duplicate"],
+    );
+}
+
+#[test]
+fn scenario_unknown_key() {
+    scenario_row(
+        "scenario_unknown_key",
+        &good_with("payload = 1.5", "payload = 1.5\nmass = 3"),
+        &[
+            "plant.mass",
+            "unknown field",
+            "expected one of",
+            "`payload`",
+        ],
+    );
+}
+
+#[test]
+fn scenario_missing_required_key() {
+    scenario_row(
+        "scenario_missing_required_key",
+        &good_with("control_rate = 1000.0\n", ""),
+        &["scenario.toml:1: control_rate: missing field `control_rate`"],
+    );
+}
+
+#[test]
+fn scenario_wrong_type() {
+    scenario_row(
+        "scenario_wrong_type",
+        &good_with("duration = 0.1", "duration = \"0.1\""),
+        &["duration", "invalid type", "expected f64"],
+    );
+}
+
+#[test]
+fn scenario_integer_out_of_range() {
+    scenario_row(
+        "scenario_integer_out_of_range",
+        &good_with(
+            "kind = \"rk4\"",
+            "kind = \"rk4\"\nsubsteps = 99999999999999999999",
+        ),
+        &["scenario.toml:11:", "invalid TOML"],
+    );
+}
+
+#[test]
+fn scenario_unknown_enumeration_value() {
+    scenario_row(
+        "scenario_unknown_enumeration_value",
+        &good_with("\"rk4\"", "\"euler\""),
+        &[
+            "integrator",
+            "unknown variant `euler`",
+            "`rk4`",
+            "`dormand-prince`",
+        ],
+    );
+}
+
+#[test]
+fn scenario_nan() {
+    scenario_row(
+        "scenario_nan",
+        &good_with("duration = 0.1", "duration = nan"),
+        &["scenario.toml:2: duration", "in (0, 100000]", "got NaN"],
+    );
+}
+
+#[test]
+fn scenario_infinity() {
+    scenario_row(
+        "scenario_infinity",
+        &good_with("control_rate = 1000.0", "control_rate = inf"),
+        &[
+            "scenario.toml:3: control_rate",
+            "in (0, 1000000]",
+            "got inf",
+        ],
+    );
+}
+
+#[test]
+fn scenario_zero() {
+    scenario_row(
+        "scenario_zero",
+        &good_with("control_rate = 1000.0", "control_rate = 0.0"),
+        &["control_rate", "in (0, 1000000]", "got 0"],
+    );
+}
+
+#[test]
+fn scenario_too_large() {
+    scenario_row(
+        "scenario_too_large",
+        &good_with("duration = 0.1", "duration = 1e300"),
+        // scenario.rs prints the value in full (301 digits); see the table's note.
+        &["duration", "in (0, 100000]", "got 1000000000"],
+    );
+}
+
+#[test]
+fn scenario_negative() {
+    scenario_row(
+        "scenario_negative",
+        &good_with("payload = 1.5", "payload = -1.5"),
+        &["scenario.toml:7: plant.payload", ">= 0 kg", "got -1.5"],
+    );
+}
+
+#[test]
+fn scenario_duration_not_whole_periods() {
+    scenario_row(
+        "scenario_duration_not_whole_periods",
+        &good_with("duration = 0.1", "duration = 0.1005"),
+        &["duration", "whole number of control periods"],
+    );
+}
+
+#[test]
+fn scenario_output_rate_not_dividing() {
+    scenario_row(
+        "scenario_output_rate_not_dividing",
+        &good_with("output_rate = 100.0", "output_rate = 300.0"),
+        &["output_rate", "must divide control_rate"],
+    );
+}
+
+#[test]
+fn scenario_damping_out_of_range() {
+    scenario_row(
+        "scenario_damping_out_of_range",
+        &good_with(
+            "payload = 1.5",
+            "payload = 1.5\ndamping = [0.0, 0.0, 0.0, 11.0]",
+        ),
+        &["plant.damping[3]", "[0, 10)", "got 11"],
+    );
+}
+
+#[test]
+fn scenario_damping_wrong_count() {
+    scenario_row(
+        "scenario_damping_wrong_count",
+        &good_with("payload = 1.5", "payload = 1.5\ndamping = [0.1]"),
+        &["plant.damping", "needs 4 damping ratios", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_tolerance_out_of_range() {
+    scenario_row(
+        "scenario_tolerance_out_of_range",
+        &good_with(
+            "kind = \"rk4\"",
+            "kind = \"dormand-prince\"\nrtol = 1.0\natol = 1e-12",
+        ),
+        &["integrator.rtol", "[1e-14, 0.1]", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_substeps_zero() {
+    scenario_row(
+        "scenario_substeps_zero",
+        &good_with("kind = \"rk4\"", "kind = \"rk4\"\nsubsteps = 0"),
+        &["integrator.substeps", "from 1 to 10000", "got 0"],
+    );
+}
+
+#[test]
+fn scenario_initial_state_wrong_length() {
+    scenario_row(
+        "scenario_initial_state_wrong_length",
+        &format!("{GOOD}\n[initial]\nzeta = [0.0, 1.0]\n"),
+        &["initial.zeta", "needs 9 values", "x0, y0", "got 2"],
+    );
+}
+
+#[test]
+fn scenario_initial_state_not_finite() {
+    scenario_row(
+        "scenario_initial_state_not_finite",
+        &format!("{GOOD}\n[initial]\nzeta_dot = [0, 0, 0, nan, 0, 0, 0, 0, 0]\n"),
+        &["initial.zeta_dot[3]", "finite", "got NaN"],
+    );
+}
+
+#[test]
+fn scenario_wrong_number_of_torques() {
+    scenario_row(
+        "scenario_wrong_number_of_torques",
+        &good_with("amplitude = [2.0, 0.5]", "amplitude = [2.0]")
+            .replace("frequency = [1.0, 2.0]", "frequency = [1.0]"),
+        &["input.amplitude", "needs 2 values (one per joint)", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_lengths_disagree() {
+    scenario_row(
+        "scenario_lengths_disagree",
+        &good_with(
+            "frequency = [1.0, 2.0]",
+            "frequency = [1.0, 2.0]\nphase = [0.0]",
+        ),
+        &["input.phase", "needs 2 values", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_frequency_above_nyquist() {
+    scenario_row(
+        "scenario_frequency_above_nyquist",
+        &good_with("frequency = [1.0, 2.0]", "frequency = [1.0, 600.0]"),
+        &[
+            "input.frequency[1]",
+            "[0, control_rate/2 = 500] Hz",
+            "got 600",
+        ],
+    );
+}
+
+#[test]
+fn scenario_unknown_model() {
+    scenario_row(
+        "scenario_unknown_model",
+        &good_with("shen2023", "shen2099"),
+        &[
+            "scenario.toml:1: model",
+            "unknown model \"shen2099\"",
+            "allowed: shen2023",
+        ],
+    );
+}
+
+#[test]
+fn scenario_controller_on_another_model() {
+    scenario_row(
+        "scenario_controller_on_another_model",
+        &paper_with("model = \"shen2023\"", "model = \"chain3\""),
+        &["controller", "shen2023", "not chain3"],
+    );
+}
+
+#[test]
+fn scenario_input_and_controller() {
+    scenario_row(
+        "scenario_input_and_controller",
+        &paper_with("[plant]", "[input]\nkind = \"zero\"\n\n[plant]"),
+        &[
+            "input",
+            "either an open-loop [input] or a [controller], not both",
+        ],
+    );
+}
+
+#[test]
+fn scenario_controller_gains_wrong_count() {
+    scenario_row(
+        "scenario_controller_gains_wrong_count",
+        &paper_with("lambda = [5.0, 5.0]", "lambda = [5.0, 5.0, 5.0]"),
+        &[
+            "controller.lambda",
+            "needs 2 values (one per joint)",
+            "got 3",
+        ],
+    );
+}
+
+#[test]
+fn scenario_controller_gain_negative() {
+    scenario_row(
+        "scenario_controller_gain_negative",
+        &paper_with("kv = [10.0, 10.0]", "kv = [10.0, -10.0]"),
+        &["controller.kv[1]", "> 0", "got -10"],
+    );
+}
+
+#[test]
+fn scenario_td_below_sample_period() {
+    scenario_row(
+        "scenario_td_below_sample_period",
+        &paper_with("control_rate = 2500.0", "control_rate = 20.0")
+            .replace("output_rate = 100.0", "output_rate = 20.0"),
+        &["controller.td", "joint 1", "control_rate = 20 Hz"],
+    );
+}
+
+#[test]
+fn scenario_estimator_setting_out_of_range() {
+    scenario_row(
+        "scenario_estimator_setting_out_of_range",
+        &paper_with("forgetting = 1.0", "forgetting = 1.5"),
+        &["controller.estimator.forgetting", "[0.5, 1]", "got 1.5"],
+    );
+}
+
+#[test]
+fn scenario_lqr_weight_zero() {
+    scenario_row(
+        "scenario_lqr_weight_zero",
+        &paper_with("r = [100.0, 10.0]", "r = [100.0, 0.0]"),
+        &["controller.lqr.r", "needs 2 finite values > 0"],
+    );
+}
+
+#[test]
+fn scenario_network_units_zero() {
+    scenario_row(
+        "scenario_network_units_zero",
+        &paper_with("units = 25", "units = 0"),
+        &["controller.network.units", "from 1 to 10000", "got 0"],
+    );
+}
+
+// ---------------------------------------------------------------- a run that fails
+
+#[test]
+fn run_diverges() {
+    let text = good_with("control_rate = 1000.0", "control_rate = 20.0")
+        .replace("output_rate = 100.0", "output_rate = 20.0")
+        .replace("duration = 0.1", "duration = 5.0")
+        .replace(
+            "kind = \"sinusoid\"\namplitude = [2.0, 0.5]\nfrequency = [1.0, 2.0]",
+            "kind = \"constant\"\ntorque = [300.0, 300.0]",
+        );
+    cli_row(
+        "run_diverges",
+        &|d| std::fs::write(d.join("scenario.toml"), &text).expect("write scenario"),
+        &["simulate", "scenario.toml", "--out", "out"],
+        1,
+        &["error: scenario.toml: t = "],
+    );
+}
+
+// ---------------------------------------------------------------- command line
+
+fn good_scenario(d: &Path) {
+    std::fs::write(d.join("scenario.toml"), GOOD).expect("write scenario");
+}
+
+#[test]
+fn cli_no_command() {
+    cli_row(
+        "cli_no_command",
+        &nothing,
+        &[],
+        2,
+        &[
+            "no command given",
+            "allowed commands: eval, reproduce, simulate",
+        ],
+    );
+}
+
+#[test]
+fn cli_unknown_command() {
+    cli_row(
+        "cli_unknown_command",
+        &nothing,
+        &["simulat", "scenario.toml"],
+        2,
+        &[
+            "unrecognized subcommand 'simulat'",
+            "simulate",
+            "allowed commands: eval, reproduce, simulate",
+        ],
+    );
+}
+
+#[test]
+fn cli_unknown_flag() {
+    cli_row(
+        "cli_unknown_flag",
+        &good_scenario,
+        &["simulate", "scenario.toml", "--out", "out", "--fast"],
+        2,
+        &[
+            "unexpected argument '--fast'",
+            "usage: flexarm simulate --out <OUT> <SCENARIO>",
+        ],
+    );
+}
+
+#[test]
+fn cli_missing_argument() {
+    cli_row(
+        "cli_missing_argument",
+        &good_scenario,
+        &["simulate", "scenario.toml"],
+        2,
+        &[
+            "required arguments were not provided: --out <OUT>",
+            "usage: flexarm simulate",
+        ],
+    );
+}
+
+#[test]
+fn cli_extra_argument() {
+    cli_row(
+        "cli_extra_argument",
+        &good_scenario,
+        &["simulate", "scenario.toml", "other.toml", "--out", "out"],
+        2,
+        &[
+            "unexpected argument 'other.toml'",
+            "usage: flexarm simulate",
+        ],
+    );
+}
+
+#[test]
+fn cli_out_is_a_file() {
+    cli_row(
+        "cli_out_is_a_file",
+        &|d| {
+            good_scenario(d);
+            std::fs::write(d.join("out"), "keep").expect("write");
+        },
+        &["simulate", "scenario.toml", "--out", "out"],
+        2,
+        &[
+            "--out out: exists and is not a directory",
+            "give a directory",
+        ],
+    );
+}
+
+#[test]
+fn cli_out_below_a_file() {
+    cli_row(
+        "cli_out_below_a_file",
+        &|d| {
+            good_scenario(d);
+            std::fs::write(d.join("file"), "keep").expect("write");
+        },
+        &["simulate", "scenario.toml", "--out", "file/out"],
+        2,
+        &[
+            "--out file/out: file is not a directory",
+            "give a directory",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_unknown_model() {
+    cli_row(
+        "cli_eval_unknown_model",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2024",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &[
+            "--model: unknown model \"shen2024\"",
+            "allowed: shen2023, chain3, chain4, rigid2",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_wrong_count() {
+    cli_row(
+        "cli_eval_wrong_count",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "0,0,0",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &[
+            "--zeta: model shen2023 needs 9 comma-separated numbers",
+            "q22",
+            "got 3",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_not_a_number() {
+    cli_row(
+        "cli_eval_not_a_number",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "0,0,x,0,0,0,0,0,0",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &[
+            "invalid value 'x' for '--zeta",
+            "not a number",
+            "such as 0.5",
+            "usage: flexarm eval",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_empty_value() {
+    cli_row(
+        "cli_eval_empty_value",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            "0,,0",
+        ],
+        2,
+        &["invalid value '' for '--zeta-dot", "not a number"],
+    );
+}
+
+#[test]
+fn cli_eval_nan() {
+    cli_row(
+        "cli_eval_nan",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "0,0,0,nan,0,0,0,0,0",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &["--zeta: value 3 (theta1) must be finite, got NaN"],
+    );
+}
+
+#[test]
+fn cli_eval_infinity() {
+    cli_row(
+        "cli_eval_infinity",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            "0,0,0,0,0,0,0,0,-inf",
+        ],
+        2,
+        &["--zeta-dot: value 8 (q22) must be finite, got -inf"],
+    );
+}
+
+#[test]
+fn cli_eval_literal_overflows() {
+    cli_row(
+        "cli_eval_literal_overflows",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "1e309,0,0,0,0,0,0,0,0",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &["--zeta: value 0 (x0) must be finite, got inf"],
+    );
+}
+
+#[test]
+fn cli_eval_matrices_overflow() {
+    cli_row(
+        "cli_eval_matrices_overflow",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            "0,0,0,0,0,1e300,0,0,0",
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &[
+            "--zeta: the matrices overflow at this state",
+            "give smaller values",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_repeated_argument() {
+    cli_row(
+        "cli_eval_repeated_argument",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--model",
+            "chain3",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+        ],
+        2,
+        &[
+            "'--model <MODEL>' cannot be used multiple times",
+            "usage: flexarm eval",
+        ],
+    );
+}
+
+#[test]
+fn cli_reproduce_negative_duration() {
+    cli_row(
+        "cli_reproduce_negative_duration",
+        &nothing,
+        &["reproduce", "--duration", "-1", "--out", "out"],
+        2,
+        &["--duration: must be a time in s > 0, got -1"],
+    );
+}
+
+#[test]
+fn cli_reproduce_nan_duration() {
+    cli_row(
+        "cli_reproduce_nan_duration",
+        &nothing,
+        &["reproduce", "--duration", "NaN", "--out", "out"],
+        2,
+        &["--duration: must be a time in s > 0, got NaN"],
+    );
+}
+
+#[test]
+fn cli_reproduce_duration_not_a_number() {
+    cli_row(
+        "cli_reproduce_duration_not_a_number",
+        &nothing,
+        &["reproduce", "--duration", "2s", "--out", "out"],
+        2,
+        &[
+            "invalid value '2s' for '--duration",
+            "not a number",
+            "usage: flexarm reproduce",
+        ],
+    );
+}
+
+#[test]
+fn cli_reproduce_missing_scenarios() {
+    cli_row(
+        "cli_reproduce_missing_scenarios",
+        &nothing,
+        &["reproduce", "--scenarios", "nowhere", "--out", "out"],
+        2,
+        &[
+            "--scenarios nowhere: not a directory",
+            "profile directories paper/ and improved/",
+        ],
+    );
+}
+
+#[test]
+fn cli_reproduce_no_profiles() {
+    cli_row(
+        "cli_reproduce_no_profiles",
+        &|d| std::fs::create_dir_all(d.join("empty/other")).expect("mkdir"),
+        &["reproduce", "--scenarios", "empty", "--out", "out"],
+        2,
+        &["--scenarios empty: no scenario file (*.toml) in its paper/ or improved/"],
+    );
+}
+
+fn paper_profile(d: &Path) {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper");
+    let dst = d.join("profiles/paper");
+    std::fs::create_dir_all(&dst).expect("mkdir");
+    for e in std::fs::read_dir(src).expect("scenarios/paper").flatten() {
+        std::fs::copy(e.path(), dst.join(e.file_name())).expect("copy scenario");
+    }
+}
+
+#[test]
+fn cli_reproduce_out_is_a_file() {
+    cli_row(
+        "cli_reproduce_out_is_a_file",
+        &|d| {
+            paper_profile(d);
+            std::fs::write(d.join("results"), "keep").expect("write");
+        },
+        &[
+            "reproduce",
+            "--scenarios",
+            "profiles",
+            "--out",
+            "results",
+            "--duration",
+            "0.01",
+        ],
+        2,
+        &[
+            "--out results: exists and is not a directory",
+            "give a directory",
+        ],
+    );
+}
+
+#[test]
+fn cli_reproduce_bad_scenario() {
+    cli_row(
+        "cli_reproduce_bad_scenario",
+        &|d| {
+            paper_profile(d);
+            let f = d.join("profiles/paper/w-ann-dm5.toml");
+            let text = std::fs::read_to_string(&f).expect("read");
+            assert!(text.contains("payload = 6.0"));
+            std::fs::write(&f, text.replacen("payload = 6.0", "payload = -6.0", 1)).expect("write");
+        },
+        &[
+            "reproduce",
+            "--scenarios",
+            "profiles",
+            "--out",
+            "results",
+            "--duration",
+            "0.01",
+        ],
+        2,
+        &[
+            "error: profiles/paper/w-ann-dm5.toml:",
+            "plant.payload",
+            ">= 0 kg",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_stdout_unwritable() {
+    // /dev/full fails every write, as a closed pipe (`flexarm eval … | head -c0`) does.
+    let full = Path::new("/dev/full");
+    if !full.exists() {
+        return;
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    let o = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .current_dir(dir.path())
+        .args([
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+        ])
+        .stdout(std::fs::File::create(full).expect("open /dev/full"))
+        .output()
+        .expect("run flexarm");
+    assert_row(
+        "cli_eval_stdout_unwritable",
+        &o,
+        1,
+        &["cannot write the result to stdout"],
+        dir.path(),
+        &[],
+    );
+}
+
+/// Test names of `source` (functions right after `#[test]`).
+fn tests_in(source: &str) -> Vec<String> {
+    source
+        .split("#[test]\nfn ")
+        .skip(1)
+        .filter_map(|s| s.split('(').next().map(str::to_string))
+        .collect()
+}
+
+/// The table in docs/bad-input.md and these tests stay one to one.
+#[test]
+fn every_test_has_its_row_in_the_table() {
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/bad-input.md"))
+            .expect("docs/bad-input.md");
+    for name in tests_in(include_str!("bad_input.rs")) {
+        if name == "every_test_has_its_row_in_the_table" {
+            continue;
+        }
+        let row = format!("`runtime/tests/bad_input.rs`: `{name}` |");
+        assert!(
+            doc.contains(&row),
+            "docs/bad-input.md has no row for {name}"
+        );
+    }
+}
