@@ -3,7 +3,7 @@
 
 use crate::cse::{Op, OpCount, OpId, Program};
 use crate::dynamics::Dynamics;
-use crate::expr::{ExprId, SymId};
+use crate::expr::{ExprId, ExprStore, SymId};
 use crate::model::{BaseKind, Model};
 use proc_macro2::{Span, TokenStream};
 use quote::{format_ident, quote};
@@ -317,23 +317,23 @@ fn sym(d: &Dynamics, e: ExprId) -> SymId {
 fn count(d: &Dynamics, angles: &[SymId], m: &[Vec<ExprId>]) -> OpCount {
     let mut p = Program::new(angles.to_vec());
     let entries: Vec<ExprId> = m.iter().flatten().copied().collect();
-    let outs = lower_all(d, &mut p, &entries);
+    let outs = lower_all(&d.store, &mut p, &entries);
     p.count(&outs)
 }
 
 /// Lowers entries smallest first, so larger sums can start from smaller ones.
-fn lower_all(d: &Dynamics, p: &mut Program, entries: &[ExprId]) -> Vec<OpId> {
+fn lower_all(store: &ExprStore, p: &mut Program, entries: &[ExprId]) -> Vec<OpId> {
     let mut order: Vec<usize> = (0..entries.len()).collect();
-    order.sort_by_key(|&i| (size(d, entries[i]), i));
+    order.sort_by_key(|&i| (size(store, entries[i]), i));
     let mut out = vec![None; entries.len()];
     for i in order {
-        out[i] = Some(p.lower(&d.store, entries[i]));
+        out[i] = Some(p.lower(store, entries[i]));
     }
     out.into_iter().map(|o| o.expect("lowered")).collect()
 }
 
-fn size(d: &Dynamics, e: ExprId) -> usize {
-    match d.store.node(e) {
+fn size(store: &ExprStore, e: ExprId) -> usize {
+    match store.node(e) {
         crate::expr::Node::Add(_, ts) => ts.len(),
         _ => 1,
     }
@@ -389,68 +389,31 @@ fn emit_function(
         }
     }
     let exprs: Vec<ExprId> = pending.iter().map(|a| a.2).collect();
-    let roots = lower_all(d, &mut p, &exprs);
-    let assigns: Vec<(&'static str, Vec<usize>, OpId)> = pending
-        .into_iter()
-        .zip(&roots)
-        .map(|((n, idx, _), &op)| (n, idx, op))
-        .collect();
-    let live = p.reachable(&roots);
-    let mut uses = vec![0usize; p.ops().len()];
-    for (i, _) in p.ops().iter().enumerate() {
-        if live[i] {
-            for c in p.children(OpId::from_index(i)) {
-                uses[c.index()] += 1;
-            }
-        }
-    }
-    for r in &roots {
-        uses[r.index()] += 1;
-    }
     let angle_pos = |s: &SymId| angles.iter().position(|a| a == s).expect("angle");
-    let mut names: Vec<Option<TokenStream>> = vec![None; p.ops().len()];
-    let mut lets: Vec<TokenStream> = Vec::new();
-    let mut temp = 0usize;
-    let (mut uses_zeta, mut uses_trig, mut uses_rates) = (false, false, false);
-    for (i, op) in p.ops().iter().enumerate() {
-        if !live[i] {
-            continue;
-        }
-        let id = OpId::from_index(i);
-        match op {
-            Op::Const(_) => {}
-            Op::Input(s) => {
-                let (arr, idx, nm) = input_name(d, *s);
-                if idx.1 {
-                    uses_rates = true;
-                } else {
-                    uses_zeta = true;
-                }
-                let idx = lit(idx.0);
-                let ident = format_ident!("{}", nm);
-                lets.push(quote! { let #ident = #arr[#idx]; });
-                names[i] = Some(quote!(#ident));
-            }
-            Op::SinInput(s) | Op::CosInput(s) => {
-                let k = lit(angle_pos(s));
-                uses_trig = true;
-                let is_sin = matches!(op, Op::SinInput(_));
-                let ident =
-                    format_ident!("{}{}", if is_sin { "s" } else { "c" }, trig_suffix(d, *s));
-                let field = if is_sin { quote!(sin) } else { quote!(cos) };
-                lets.push(quote! { let #ident = trig.#field[#k]; });
-                names[i] = Some(quote!(#ident));
-            }
-            _ if uses[i] >= 2 => {
-                let e = expr_tokens(&p, id, &names);
-                let ident = format_ident!("t{}", temp);
-                temp += 1;
-                lets.push(quote! { let #ident = #e; });
-                names[i] = Some(quote!(#ident));
-            }
-            _ => {}
-        }
-    }
+    let input = |s: SymId| {
+        let (arr, idx, nm) = input_name(d, s);
+        let idx = lit(idx.0);
+        (format_ident!("{}", nm), quote!(#arr[#idx]))
+    };
+    let trig = |s: SymId, is_sin: bool| {
+        let k = lit(angle_pos(&s));
+        let ident = format_ident!("{}{}", if is_sin { "s" } else { "c" }, trig_suffix(d, s));
+        let field = if is_sin { quote!(sin) } else { quote!(cos) };
+        (ident, quote!(trig.#field[#k]))
+    };
+    let Printed {
+        lets,
+        values,
+        inputs,
+        uses_trig,
+    } = lower_and_print(&d.store, &mut p, &exprs, &input, &trig);
+    let uses_rates = inputs.iter().any(|&s| input_name(d, s).1 .1);
+    let uses_zeta = inputs.iter().any(|&s| !input_name(d, s).1 .1);
+    let assigns: Vec<(&'static str, Vec<usize>, TokenStream)> = pending
+        .into_iter()
+        .zip(values)
+        .map(|((n, idx, _), e)| (n, idx, e))
+        .collect();
     let mut body: Vec<TokenStream> = Vec::new();
     for out in outputs {
         let ident = format_ident!("{}", out.name);
@@ -459,9 +422,8 @@ fn emit_function(
             body.push(quote! { *#ident = [[[0.0; DOF]; DOF]; DOF]; });
         }
     }
-    for (out, idx, op) in &assigns {
+    for (out, idx, e) in &assigns {
         let ident = format_ident!("{}", out);
-        let e = expr_tokens(&p, *op, &names);
         let idx = idx.iter().map(|&i| lit(i));
         body.push(quote! { #ident #([#idx])* = #e; });
     }
@@ -495,6 +457,180 @@ fn emit_function(
             #(#lets)*
             #(#body)*
         }
+    }
+}
+
+/// A lowered set of outputs as Rust: `let` bindings in program order (inputs, sines and
+/// cosines of joint angles, temporaries used at least twice) and one expression per output.
+struct Printed {
+    lets: Vec<TokenStream>,
+    values: Vec<TokenStream>,
+    /// Input symbols that are read, in program order.
+    inputs: Vec<SymId>,
+    /// Whether a sine or cosine of a joint angle is read.
+    uses_trig: bool,
+}
+
+/// Binding of an input: the variable and the expression it is read from.
+type Binding = (proc_macro2::Ident, TokenStream);
+
+/// Lowers `exprs` into `p` (CSE) and prints the program: `input(s)` and `trig(s, is_sin)` say
+/// how inputs and sin/cos of joint angles are read.
+fn lower_and_print(
+    store: &ExprStore,
+    p: &mut Program,
+    exprs: &[ExprId],
+    input: &dyn Fn(SymId) -> Binding,
+    trig: &dyn Fn(SymId, bool) -> Binding,
+) -> Printed {
+    let roots = lower_all(store, p, exprs);
+    let live = p.reachable(&roots);
+    let mut uses = vec![0usize; p.ops().len()];
+    for (i, _) in p.ops().iter().enumerate() {
+        if live[i] {
+            for c in p.children(OpId::from_index(i)) {
+                uses[c.index()] += 1;
+            }
+        }
+    }
+    for r in &roots {
+        uses[r.index()] += 1;
+    }
+    let mut names: Vec<Option<TokenStream>> = vec![None; p.ops().len()];
+    let mut lets: Vec<TokenStream> = Vec::new();
+    let mut inputs = Vec::new();
+    let mut uses_trig = false;
+    let mut temp = 0usize;
+    for (i, op) in p.ops().iter().enumerate() {
+        if !live[i] {
+            continue;
+        }
+        let id = OpId::from_index(i);
+        match op {
+            Op::Const(_) => {}
+            Op::Input(s) => {
+                inputs.push(*s);
+                let (ident, rhs) = input(*s);
+                lets.push(quote! { let #ident = #rhs; });
+                names[i] = Some(quote!(#ident));
+            }
+            Op::SinInput(s) | Op::CosInput(s) => {
+                uses_trig = true;
+                let (ident, rhs) = trig(*s, matches!(op, Op::SinInput(_)));
+                lets.push(quote! { let #ident = #rhs; });
+                names[i] = Some(quote!(#ident));
+            }
+            _ if uses[i] >= 2 => {
+                let e = expr_tokens(p, id, &names);
+                let ident = format_ident!("t{}", temp);
+                temp += 1;
+                lets.push(quote! { let #ident = #e; });
+                names[i] = Some(quote!(#ident));
+            }
+            _ => {}
+        }
+    }
+    let values = roots.iter().map(|&r| expr_tokens(p, r, &names)).collect();
+    Printed {
+        lets,
+        values,
+        inputs,
+        uses_trig,
+    }
+}
+
+/// Emitted code for a list of expressions, with the program it prints.
+pub struct EmittedExpressions {
+    /// The Rust module (see [`emit_expressions`]).
+    pub source: String,
+    /// The lowered program the module computes.
+    pub program: Program,
+    /// The operation of each expression in `program`.
+    pub outputs: Vec<OpId>,
+}
+
+/// Test support: a Rust module computing `exprs` by the generator's own lowering (CSE,
+/// shared partial sums, angle sums by the addition formulas) and printing, as
+/// `pub fn f(zeta: &[f64; DOF], trig: &Trig, out: &mut [f64; OUTPUTS])` with `out[i]` the
+/// value of `exprs[i]`. `zeta[k]` is the symbol of index k (bound as `let NAME = zeta[k];`, so
+/// symbol names must be identifiers other than `zeta`, `trig`, `out`, `t0`, `t1`, …);
+/// `trig.sin[k]`, `trig.cos[k]` are sin and cos of `angles[k]`, whose positions in `zeta` are
+/// `ANGLE_INDICES`. The module also defines `DOF`, `OUTPUTS`, `ANGLES`, `ANGLE_INDICES` and `Trig`.
+pub fn emit_expressions(
+    store: &ExprStore,
+    angles: &[SymId],
+    exprs: &[ExprId],
+) -> EmittedExpressions {
+    let mut p = Program::new(angles.to_vec());
+    let input = |s: SymId| {
+        let k = lit(s.index());
+        (format_ident!("{}", store.symbol_name(s)), quote!(zeta[#k]))
+    };
+    let trig = |s: SymId, is_sin: bool| {
+        let k = lit(angles.iter().position(|a| *a == s).expect("angle"));
+        let prefix = if is_sin { "s" } else { "c" };
+        let field = if is_sin { quote!(sin) } else { quote!(cos) };
+        (
+            format_ident!("{}_{}", prefix, store.symbol_name(s)),
+            quote!(trig.#field[#k]),
+        )
+    };
+    let Printed {
+        lets,
+        values,
+        inputs,
+        uses_trig,
+    } = lower_and_print(store, &mut p, exprs, &input, &trig);
+    let mut silence = Vec::new();
+    if inputs.is_empty() {
+        silence.push(quote!(let _ = zeta;));
+    }
+    if !uses_trig {
+        silence.push(quote!(let _ = trig;));
+    }
+    let body = values.iter().enumerate().map(|(i, e)| {
+        let i = lit(i);
+        quote! { out[#i] = #e; }
+    });
+    let (n, k, na) = (
+        lit(store.symbol_count()),
+        lit(exprs.len()),
+        lit(angles.len()),
+    );
+    let angle_indices = angles.iter().map(|s| lit(s.index()));
+    let tokens = quote! {
+        #![allow(clippy::all, unused_parens)]
+
+        /// Number of input symbols.
+        pub const DOF: usize = #n;
+        /// Number of outputs.
+        pub const OUTPUTS: usize = #k;
+        /// Number of angles whose sine and cosine are inputs.
+        pub const ANGLES: usize = #na;
+        /// Positions in ζ of the angles of [`Trig`].
+        pub const ANGLE_INDICES: [usize; ANGLES] = [#(#angle_indices),*];
+
+        /// Sines and cosines of the angles, in [`ANGLE_INDICES`] order.
+        pub struct Trig {
+            /// Sines.
+            pub sin: [f64; ANGLES],
+            /// Cosines.
+            pub cos: [f64; ANGLES],
+        }
+
+        /// The expressions at ζ.
+        pub fn f(zeta: &[f64; DOF], trig: &Trig, out: &mut [f64; OUTPUTS]) {
+            #(#silence)*
+            #(#lets)*
+            #(#body)*
+        }
+    };
+    let file: syn::File = syn::parse2(tokens).expect("emitted tokens parse as a Rust file");
+    let outputs = lower_all(store, &mut p, exprs);
+    EmittedExpressions {
+        source: prettyplease::unparse(&file),
+        program: p,
+        outputs,
     }
 }
 

@@ -25,6 +25,13 @@ const MAX_NEWTON: usize = 12;
 const MAX_NEWTON_FAR: usize = 60;
 /// P with an LDLᵀ pivot below this times its largest diagonal entry counts as singular.
 const SINGULAR_P: f64 = 1e-10;
+/// R counts as numerically singular when a Cholesky pivot keeps less than this fraction of its
+/// diagonal entry (a condition number after diagonal scaling above ~1e12: R⁻¹, and so the
+/// gain, would have fewer than four correct digits). Invariant under diagonal scaling of R.
+const SINGULAR_R: f64 = 1e-12;
+/// Q counts as indefinite when an eigenvalue is below −this·n·max|Qᵢⱼ|: that is the size of
+/// the eigenvalue shift the symmetry test already accepts (asymmetry up to 1e-12·max|Qᵢⱼ|).
+const INDEFINITE_Q: f64 = 1e-12;
 /// Levels of Smith's doubling kept (S^(2^k) must fall below 1e-8 by then: 1 − ρ(S) ≳ 1e-8).
 const SMITH_LEVELS: usize = 32;
 
@@ -52,10 +59,16 @@ pub enum RiccatiError {
     /// Q or R differs from its transpose by more than rounding.
     #[error("{argument} is not symmetric")]
     NotSymmetric { argument: &'static str },
-    /// `"R"`: the input weight is not positive definite. `"P"`: the stabilising solution is only
-    /// semidefinite (a stable mode unobservable from Q; an LDLᵀ pivot below 1e-10·max Pᵢᵢ).
+    /// `"R"`: the input weight is not positive definite, or numerically singular (a Cholesky
+    /// pivot below 1e-12 of its diagonal entry, or R⁻¹Bᵀ overflows). `"P"`: the stabilising
+    /// solution is only semidefinite (a stable mode unobservable from Q; an LDLᵀ pivot below
+    /// 1e-10·max Pᵢᵢ).
     #[error("{matrix} is not positive definite")]
     NotPositiveDefinite { matrix: &'static str },
+    /// `"Q"`: the state weight has a negative eigenvalue beyond rounding (below
+    /// −1e-12·n·max|Qᵢⱼ|), so xᵀQx is no cost and a "solution" would be no LQR gain.
+    #[error("{matrix} is not positive semidefinite")]
+    NotPositiveSemidefinite { matrix: &'static str },
     /// A matrix the method inverts is numerically singular: A − γI or W_γ for every shift tried,
     /// I + G_k H_k, or, in a Newton step, A − BK − γI (or A − BK is not Hurwitz there).
     #[error("numerically singular {step}")]
@@ -73,7 +86,8 @@ pub enum RiccatiError {
 
 /// The stabilising solution of AᵀP + PA − PBR⁻¹BᵀP + Q = 0 from scratch, by SDA.
 ///
-/// Q and R must be symmetric, R positive definite. If (Q, A) is not detectable, SDA may find a
+/// Q and R must be symmetric, Q positive semidefinite and R positive definite, every entry
+/// finite (each is checked: see [`RiccatiError`]). If (Q, A) is not detectable, SDA may find a
 /// non-stabilising solution; the solver then restarts Newton's method from the solution for
 /// Q + δI, which is stabilising, and returns the stabilising P if it is positive definite.
 pub fn solve_care<const NX: usize, const NU: usize>(
@@ -190,12 +204,14 @@ impl<const NX: usize, const NU: usize> Problem<NX, NU> {
         symmetric(q, "Q")?;
         symmetric(r, "R")?;
         let (q, r) = (sym(q), sym(r));
+        semidefinite(&q, "Q")?;
         let not_pd = RiccatiError::NotPositiveDefinite { matrix: "R" };
         let chol = Cholesky::new(r).ok_or(not_pd)?;
-        let lbt = chol
-            .l()
-            .solve_lower_triangular(&b.transpose())
-            .ok_or(not_pd)?;
+        let l = chol.l();
+        if (0..NU).any(|k| !(l[(k, k)] * l[(k, k)] > SINGULAR_R * r[(k, k)])) {
+            return Err(not_pd);
+        }
+        let lbt = l.solve_lower_triangular(&b.transpose()).ok_or(not_pd)?;
         let rbt = chol.solve(&b.transpose());
         if !(fro(&lbt) + fro(&rbt)).is_finite() {
             return Err(not_pd);
@@ -798,5 +814,24 @@ fn symmetric<const N: usize>(m: &Mat<N, N>, argument: &'static str) -> Result<()
         Ok(())
     } else {
         Err(RiccatiError::NotSymmetric { argument })
+    }
+}
+
+/// Whether the symmetric `q` is positive semidefinite up to rounding: every eigenvalue above
+/// −[`INDEFINITE_Q`]·n·max|qᵢⱼ|, i.e. q + δI ≻ 0 (diagonal q: each entry above −δ).
+#[inline(always)]
+fn semidefinite<const N: usize>(q: &Mat<N, N>, argument: &'static str) -> Result<(), RiccatiError> {
+    let delta = INDEFINITE_Q * N as f64 * max_abs(q);
+    let diagonal = (0..N).all(|j| (0..N).all(|i| i == j || q[(i, j)] == 0.0));
+    let ok = delta == 0.0
+        || if diagonal {
+            (0..N).all(|k| q[(k, k)] >= -delta)
+        } else {
+            positive_definite(&(q + Mat::<N, N>::identity() * delta), 0.0)
+        };
+    if ok {
+        Ok(())
+    } else {
+        Err(RiccatiError::NotPositiveSemidefinite { matrix: argument })
     }
 }

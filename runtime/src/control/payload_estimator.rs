@@ -33,6 +33,24 @@ pub struct EstimatorSettings {
     pub range: (f64, f64),
 }
 
+/// What one [`PayloadEstimator::update_checked`] did with its sample.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum UpdateStatus {
+    /// No sample yet.
+    #[default]
+    Initial,
+    /// The estimate and covariance were updated.
+    Updated,
+    /// Updated, but the estimate left the physical range and was clamped to it: the
+    /// regression disagrees with physics (biased signals, a wrong model, too little excitation).
+    Saturated,
+    /// Skipped: Σ wᵢφᵢ² below `min_excitation` (a vanishing regressor carries no information).
+    LowExcitation,
+    /// Skipped: φ, η or the update they give is NaN or infinite (a failed measurement or
+    /// differentiator); the estimate and covariance are left as they were.
+    NonFinite,
+}
+
 /// The estimator's evolving state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PayloadEstimator {
@@ -41,10 +59,22 @@ pub struct PayloadEstimator {
     pub estimate: f64,
     /// Current covariance N.
     pub covariance: f64,
-    /// Updates performed and skipped for lack of excitation.
+    /// Updates performed (including saturated ones).
     pub updates: u64,
-    /// Updates skipped.
+    /// Samples skipped, for either reason: `low_excitation + non_finite`.
     pub skipped: u64,
+    /// Samples skipped for lack of excitation.
+    pub low_excitation: u64,
+    /// Samples skipped because φ, η or the update was not finite.
+    pub non_finite: u64,
+    /// Updates whose estimate was clamped to the physical range.
+    pub saturated: u64,
+    /// Updates whose covariance was held at `max_covariance` (forgetting without excitation).
+    pub covariance_capped: u64,
+    /// Σ wᵢφᵢ² of the last sample (NaN if it was not finite): the information it carried.
+    pub excitation: f64,
+    /// What the last sample did.
+    pub status: UpdateStatus,
 }
 
 impl PayloadEstimator {
@@ -56,34 +86,100 @@ impl PayloadEstimator {
             settings,
             updates: 0,
             skipped: 0,
+            low_excitation: 0,
+            non_finite: 0,
+            saturated: 0,
+            covariance_capped: 0,
+            excitation: 0.0,
+            status: UpdateStatus::Initial,
         }
     }
 
-    /// One WRLSM update with rows `phi`, `eta` (same length as the row weights).
+    /// One WRLSM update with rows `phi`, `eta` (same length, at most one per row weight);
+    /// returns the estimate. See [`PayloadEstimator::update_checked`].
+    pub fn update(&mut self, phi: &[f64], eta: &[f64]) -> f64 {
+        self.update_checked(phi, eta);
+        self.estimate
+    }
+
+    /// One WRLSM update with rows `phi`, `eta`; returns what it did (also kept in `status`
+    /// and counted).
     ///
     /// With a scalar parameter and L_k = diag(1/wᵢ), eqs. 15–17 become
     /// K = N φᵀW / (1 + N φᵀWφ), m̂ ← m̂ + K(η − φ m̂), N ← (N − K φ N)/λ.
-    pub fn update(&mut self, phi: &[f64], eta: &[f64]) -> f64 {
+    ///
+    /// Guards: a sample with a non-finite φ or η (or a non-finite result) is skipped and
+    /// counted, so one bad measurement cannot poison the estimate; so is a sample with
+    /// Σ wᵢφᵢ² < `min_excitation`. When N φᵀWφ > 1e8, N − KφN cancels (it loses more than
+    /// 1e-8 of N, and beyond about 1e15 comes out zero, freezing the estimator, or negative,
+    /// reversing the gain): 1/(1/N + φᵀWφ), equal in exact arithmetic, is used instead. N stays
+    /// at or below `max_covariance`; an estimate outside the physical range is clamped and
+    /// reported as [`UpdateStatus::Saturated`].
+    pub fn update_checked(&mut self, phi: &[f64], eta: &[f64]) -> UpdateStatus {
         let w = &self.settings.row_weights;
+        assert!(
+            phi.len() == eta.len() && phi.len() <= w.len(),
+            "payload estimator: {} regressor rows, {} measurement rows, {} row weights",
+            phi.len(),
+            eta.len(),
+            w.len()
+        );
         let mut pp = 0.0;
         let mut pe = 0.0;
         for i in 0..phi.len() {
             pp += w[i] * phi[i] * phi[i];
             pe += w[i] * phi[i] * (eta[i] - phi[i] * self.estimate);
         }
-        if !(pp.is_finite() && pe.is_finite()) || pp < self.settings.min_excitation {
-            self.skipped += 1;
-            return self.estimate;
+        self.excitation = if pp.is_finite() { pp } else { f64::NAN };
+        let status = self.apply(pp, pe);
+        match status {
+            UpdateStatus::LowExcitation => self.low_excitation += 1,
+            UpdateStatus::NonFinite => self.non_finite += 1,
+            UpdateStatus::Saturated => self.saturated += 1,
+            UpdateStatus::Updated | UpdateStatus::Initial => {}
+        }
+        match status {
+            UpdateStatus::LowExcitation | UpdateStatus::NonFinite => self.skipped += 1,
+            _ => self.updates += 1,
+        }
+        self.status = status;
+        status
+    }
+
+    /// The update from Σ wφ² and Σ wφ(η − φm̂), or why there is none.
+    fn apply(&mut self, pp: f64, pe: f64) -> UpdateStatus {
+        if !(pp.is_finite() && pe.is_finite()) {
+            return UpdateStatus::NonFinite;
+        }
+        if pp < self.settings.min_excitation {
+            return UpdateStatus::LowExcitation;
         }
         let n = self.covariance;
         let denom = 1.0 + n * pp;
         let gain = n / denom;
-        self.estimate =
-            (self.estimate + gain * pe).clamp(self.settings.range.0, self.settings.range.1);
-        self.covariance =
-            ((n - gain * pp * n) / self.settings.forgetting).min(self.settings.max_covariance);
-        self.updates += 1;
-        self.estimate
+        let raw = self.estimate + gain * pe;
+        if !raw.is_finite() {
+            return UpdateStatus::NonFinite;
+        }
+        let shrunk = n - gain * pp * n;
+        let shrunk = if n * pp > 1e8 || shrunk <= 0.0 {
+            // The information form N'⁻¹ = N⁻¹ + φᵀWφ: no cancellation, no overflow.
+            1.0 / (1.0 / n + pp)
+        } else {
+            shrunk
+        };
+        let next = shrunk / self.settings.forgetting;
+        if next > self.settings.max_covariance {
+            self.covariance_capped += 1;
+        }
+        self.covariance = next.min(self.settings.max_covariance);
+        let (lo, hi) = self.settings.range;
+        self.estimate = raw.clamp(lo, hi);
+        if raw < lo || raw > hi {
+            UpdateStatus::Saturated
+        } else {
+            UpdateStatus::Updated
+        }
     }
 }
 
