@@ -163,3 +163,14 @@ fn line_of(text: &str, offset: usize) -> usize {
         .count()
         + 1
 }
+
+/// A number for messages: as written (2000, 0.05), or in exponent form when that would run
+/// past 16 characters (1e300, 5e-324).
+pub fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() > 16 {
+        format!("{v:e}")
+    } else {
+        plain
+    }
+}

@@ -37,6 +37,12 @@ pub enum PlantError {
     /// Cholesky failed: M is not numerically positive definite.
     #[error("the mass matrix is not positive definite (singular or indefinite)")]
     SingularMassMatrix,
+    /// A coordinate (index < N) or rate (index ≥ N) of the state is NaN or infinite.
+    #[error("state entry {index} is not finite")]
+    NonFiniteState {
+        /// Index into (ζ, ζ̇).
+        index: usize,
+    },
 }
 
 /// Immutable plant parameters.
@@ -133,6 +139,9 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         zeta_dot: &[f64; N],
         tau: &[f64],
     ) -> Result<Vector<N>, PlantError> {
+        if let Some(index) = zeta.iter().chain(zeta_dot).position(|x| !x.is_finite()) {
+            return Err(PlantError::NonFiniteState { index });
+        }
         let trig = M::trig(zeta);
         M::mass_matrix(zeta, &trig, &mut ws.m0, &mut ws.cm);
         M::coriolis_forces(zeta, zeta_dot, &trig, &mut ws.c0, &mut ws.cc);

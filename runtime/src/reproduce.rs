@@ -3,7 +3,7 @@
 
 use crate::plots::{profile_figures, Trajectory};
 use crate::scenario::Scenario;
-use crate::simulate::{run_scenario, write_outputs, SimError};
+use crate::simulate::{check_closed_loop, run_scenario, write_outputs, SimError};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -151,13 +151,46 @@ pub fn reproduce(
         }
         for (run, path) in profile_runs(&dir)? {
             let mut sc = Scenario::from_file(&path)?;
+            // Every run is checked before any is started, so bad input writes nothing.
+            if !sc.is_closed_loop() {
+                return Err(sc
+                    .error(
+                        "controller",
+                        "a reproduction profile holds closed-loop runs; this scenario has no [controller]",
+                    )
+                    .into());
+            }
+            check_closed_loop(&sc)?;
             if let Some(d) = shorten {
                 let samples = ((d.min(sc.duration)) * sc.control_rate).round() as usize;
+                if samples == 0 {
+                    return Err(sc
+                        .error(
+                            "duration",
+                            format!(
+                                "--duration {} s is shorter than one control period (1/{} s)",
+                                crate::input_file::number(d),
+                                sc.control_rate
+                            ),
+                        )
+                        .into());
+                }
                 sc.duration = samples as f64 / sc.control_rate;
                 sc.samples = samples;
             }
             jobs.push((profile.to_string(), run, sc));
         }
+    }
+    if jobs.is_empty() {
+        return Err(SimError::Input(crate::input_file::InputError {
+            file: scenarios.display().to_string(),
+            line: None,
+            field: "<directory>".into(),
+            message: format!(
+                "no scenario files in any profile directory ({})",
+                profiles.join(", ")
+            ),
+        }));
     }
     let next = std::sync::atomic::AtomicUsize::new(0);
     type Done = (usize, Result<(RunMetrics, String), SimError>);

@@ -6,7 +6,7 @@ use crate::control::composite::{LqrKind, LqrSettings, Manifold, NetworkSettings}
 use crate::control::payload_estimator::{EstimatorSettings, Regression};
 use crate::control::startup::Startup;
 use crate::control::ControllerSettings;
-use crate::input_file::{InputError, Source};
+use crate::input_file::{number, InputError, Source};
 use crate::integrator::Method;
 use crate::plant::Disturbance;
 use serde::Deserialize;
@@ -16,6 +16,10 @@ use std::path::Path;
 pub const MAX_DURATION: f64 = 1.0e5;
 /// Highest control rate accepted (Hz).
 pub const MAX_RATE: f64 = 1.0e6;
+/// Most control samples in one run (about 10 h of simulation on this machine at 10 kHz).
+pub const MAX_SAMPLES: usize = 1_000_000_000;
+/// Most trajectory rows in one run (the CSV is held in memory: about 1 kB a row).
+pub const MAX_ROWS: usize = 2_000_000;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -292,7 +296,7 @@ impl Scenario {
             if v.is_finite() {
                 Ok(v)
             } else {
-                Err(src.error(field, format!("must be a finite number, got {v}")))
+                Err(src.error(field, format!("must be a finite number, got {}", number(v))))
             }
         };
         let in_range =
@@ -300,7 +304,10 @@ impl Scenario {
                 if v.is_finite() && v > lo && v <= hi {
                     Ok(v)
                 } else {
-                    Err(src.error(field, format!("must be {what} in ({lo}, {hi}], got {v}")))
+                    Err(src.error(
+                        field,
+                        format!("must be {what} in ({lo}, {hi}], got {}", number(v)),
+                    ))
                 }
             };
         let duration = in_range(
@@ -317,13 +324,16 @@ impl Scenario {
             MAX_RATE,
             "a rate in Hz",
         )?;
-        let output_rate = in_range(
-            "output_rate",
-            raw.output_rate.unwrap_or(100.0).min(control_rate),
-            0.0,
-            MAX_RATE,
-            "a rate in Hz",
-        )?;
+        let output_rate = match raw.output_rate {
+            None => 100.0f64.min(control_rate),
+            Some(r) => in_range(
+                "output_rate",
+                r,
+                0.0,
+                control_rate,
+                "a rate in Hz not above control_rate,",
+            )?,
+        };
         let ratio = control_rate / output_rate;
         let output_every = ratio.round() as usize;
         if output_every == 0 || (ratio - output_every as f64).abs() > 1e-9 * ratio {
@@ -338,6 +348,15 @@ impl Scenario {
             return Err(src.error(
                 "duration",
                 format!("must be a whole number of control periods (1/{control_rate} s), got {duration}"),
+            ));
+        }
+        if samples_f > MAX_SAMPLES as f64 || duration * output_rate > MAX_ROWS as f64 {
+            return Err(src.error(
+                "duration",
+                format!(
+                    "gives {samples} samples and {} output rows; at most {MAX_SAMPLES} samples and {MAX_ROWS} rows (shorten the run or lower the rates)",
+                    (duration * output_rate).round()
+                ),
             ));
         }
         let payload = raw.plant.payload;
@@ -397,7 +416,16 @@ impl Scenario {
         let zeta_dot = initial.zeta_dot.unwrap_or_default();
         for (name, v) in [("initial.zeta", &zeta), ("initial.zeta_dot", &zeta_dot)] {
             for (i, &x) in v.iter().enumerate() {
-                finite(&format!("{name}[{i}]"), x)?;
+                let field = format!("{name}[{i}]");
+                if finite(&field, x)?.abs() > crate::simulate::MAX_ABS_COORDINATE {
+                    return Err(src.error(
+                        &field,
+                        format!(
+                            "must be within ±{:e} (the range of the generated sin/cos), got {x:e}",
+                            crate::simulate::MAX_ABS_COORDINATE
+                        ),
+                    ));
+                }
             }
         }
         if raw.controller.is_some() && raw.input.is_some() {
@@ -525,7 +553,10 @@ impl Scenario {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(v)
             } else {
-                Err(e(field, format!("must be in [{lo}, {hi}], got {v}")))
+                Err(e(
+                    field,
+                    format!("must be in [{lo}, {hi}], got {}", number(v)),
+                ))
             }
         };
         let computed_torque = c.kind == RawControllerKind::ComputedTorque;
@@ -604,89 +635,92 @@ impl Scenario {
         let estimator = match (&c.estimator, computed_torque) {
             (None, _) | (_, true) => None,
             (Some(est), false) => {
-                let kind = match est.kind {
-                    RawEstimatorKind::Frozen => None,
-                    RawEstimatorKind::Wrlsm => Some(Regression::EquationsOfMotion),
-                    RawEstimatorKind::Momentum => Some(Regression::Momentum),
-                };
-                match kind {
-                    None => None,
-                    Some(kind) => {
-                        let rows = if kind == Regression::Momentum {
-                            3
-                        } else {
-                            3 + NR + modes
-                        };
-                        let row_weights =
-                            est.row_weights.clone().unwrap_or_else(|| vec![1.0; rows]);
-                        if row_weights.len() != rows {
-                            return Err(e(
-                                "controller.estimator.row_weights",
-                                format!(
-                                    "needs {rows} weights (one per regression row), got {}",
-                                    row_weights.len()
-                                ),
-                            ));
-                        }
-                        if row_weights.iter().any(|w| !(w.is_finite() && *w >= 0.0)) {
-                            return Err(e(
-                                "controller.estimator.row_weights",
-                                "weights must be finite and >= 0".into(),
-                            ));
-                        }
-                        let range = est.range.unwrap_or([0.0, 100.0]);
-                        if !(range[0].is_finite()
-                            && range[1].is_finite()
-                            && 0.0 <= range[0]
-                            && range[0] < range[1])
-                        {
-                            return Err(e(
-                                "controller.estimator.range",
-                                format!("must be [min, max] with 0 <= min < max, got {range:?}"),
-                            ));
-                        }
-                        let every = est.every.unwrap_or(1);
-                        if !(1..=1_000_000).contains(&every) {
-                            return Err(e(
-                                "controller.estimator.every",
-                                format!("must be an integer >= 1, got {every}"),
-                            ));
-                        }
-                        Some((
-                            kind,
-                            EstimatorSettings {
-                                initial: nominal,
-                                covariance: scalar(
-                                    "controller.estimator.covariance",
-                                    est.covariance.unwrap_or(2000.0),
-                                    1e-12,
-                                    1e12,
-                                )?,
-                                forgetting: scalar(
-                                    "controller.estimator.forgetting",
-                                    est.forgetting.unwrap_or(1.0),
-                                    0.5,
-                                    1.0,
-                                )?,
-                                row_weights,
-                                min_excitation: scalar(
-                                    "controller.estimator.min_excitation",
-                                    est.min_excitation.unwrap_or(1e-12),
-                                    0.0,
-                                    1e6,
-                                )?,
-                                max_covariance: scalar(
-                                    "controller.estimator.max_covariance",
-                                    est.max_covariance.unwrap_or(1e8),
-                                    1e-12,
-                                    1e15,
-                                )?,
-                                range: (range[0], range[1]),
-                            },
-                            every as usize,
-                        ))
-                    }
+                // A frozen estimator's other settings are still checked (they are in the file
+                // for a reason); only the regression-specific row weights are refused.
+                let frozen = est.kind == RawEstimatorKind::Frozen;
+                if frozen && est.row_weights.is_some() {
+                    return Err(e(
+                        "controller.estimator.row_weights",
+                        "not used by kind = \"frozen\" (the estimate stays at the nominal mass); remove it".into(),
+                    ));
                 }
+                let kind = match est.kind {
+                    RawEstimatorKind::Wrlsm => Regression::EquationsOfMotion,
+                    RawEstimatorKind::Momentum | RawEstimatorKind::Frozen => Regression::Momentum,
+                };
+                let rows = if kind == Regression::Momentum {
+                    3
+                } else {
+                    3 + NR + modes
+                };
+                let row_weights = est.row_weights.clone().unwrap_or_else(|| vec![1.0; rows]);
+                if row_weights.len() != rows {
+                    return Err(e(
+                        "controller.estimator.row_weights",
+                        format!(
+                            "needs {rows} weights (one per regression row), got {}",
+                            row_weights.len()
+                        ),
+                    ));
+                }
+                if row_weights.iter().any(|w| !(w.is_finite() && *w >= 0.0)) {
+                    return Err(e(
+                        "controller.estimator.row_weights",
+                        "weights must be finite and >= 0".into(),
+                    ));
+                }
+                let range = est.range.unwrap_or([0.0, 100.0]);
+                if !(range[0].is_finite()
+                    && range[1].is_finite()
+                    && 0.0 <= range[0]
+                    && range[0] < range[1])
+                {
+                    return Err(e(
+                        "controller.estimator.range",
+                        format!("must be [min, max] with 0 <= min < max, got {range:?}"),
+                    ));
+                }
+                let every = est.every.unwrap_or(1);
+                if !(1..=1_000_000).contains(&every) {
+                    return Err(e(
+                        "controller.estimator.every",
+                        format!("must be an integer >= 1, got {every}"),
+                    ));
+                }
+                let settings = (
+                    kind,
+                    EstimatorSettings {
+                        initial: nominal,
+                        covariance: scalar(
+                            "controller.estimator.covariance",
+                            est.covariance.unwrap_or(2000.0),
+                            1e-12,
+                            1e12,
+                        )?,
+                        forgetting: scalar(
+                            "controller.estimator.forgetting",
+                            est.forgetting.unwrap_or(1.0),
+                            0.5,
+                            1.0,
+                        )?,
+                        row_weights,
+                        min_excitation: scalar(
+                            "controller.estimator.min_excitation",
+                            est.min_excitation.unwrap_or(1e-12),
+                            0.0,
+                            1e6,
+                        )?,
+                        max_covariance: scalar(
+                            "controller.estimator.max_covariance",
+                            est.max_covariance.unwrap_or(1e8),
+                            1e-12,
+                            1e15,
+                        )?,
+                        range: (range[0], range[1]),
+                    },
+                    every as usize,
+                );
+                (!frozen).then_some(settings)
             }
         };
         let (estimator, estimator_every) = match estimator {
@@ -694,7 +728,7 @@ impl Scenario {
             None => (None, 1),
         };
         let network = match (&c.network, computed_torque) {
-            (Some(n), false) if n.enabled => {
+            (Some(n), false) => {
                 let units = n.units.unwrap_or(25);
                 if !(1..=10_000).contains(&units) {
                     return Err(e(
@@ -723,7 +757,7 @@ impl Scenario {
                         ))
                     }
                 };
-                Some(NetworkSettings {
+                let settings = NetworkSettings {
                     units: units as usize,
                     gamma: scalar(
                         "controller.network.gamma",
@@ -734,12 +768,13 @@ impl Scenario {
                     centre_range: range("controller.network.centre_range", n.centre_range, false)?,
                     width_range: range("controller.network.width_range", n.width_range, true)?,
                     seed: n.seed.unwrap_or(1),
-                })
+                };
+                n.enabled.then_some(settings)
             }
             _ => None,
         };
         let lqr = match (&c.lqr, computed_torque) {
-            (Some(l), false) if l.enabled => {
+            (Some(l), false) => {
                 let kind = match l.kind.unwrap_or(RawLqrKind::Torque) {
                     RawLqrKind::Torque => LqrKind::Torque,
                     RawLqrKind::Reference => LqrKind::Reference,
@@ -775,7 +810,7 @@ impl Scenario {
                     period * 0.999,
                     1e6,
                 )?;
-                Some(LqrSettings {
+                let settings = LqrSettings {
                     kind,
                     q,
                     r,
@@ -784,7 +819,8 @@ impl Scenario {
                         RawManifold::Eq8 => Manifold::Equation8,
                         RawManifold::Zero => Manifold::Zero,
                     },
-                })
+                };
+                l.enabled.then_some(settings)
             }
             _ => None,
         };

@@ -4,7 +4,7 @@
 use crate::input_file::InputError;
 use crate::integrator::{IntegrationError, Integrator, Method, State};
 use crate::model::GeneratedModel;
-use crate::plant::{mass_matrix, Plant, PlantWorkspace};
+use crate::plant::{mass_matrix, Plant, PlantError, PlantWorkspace};
 use crate::scenario::Scenario;
 use nalgebra::{Cholesky, SMatrix, SVector};
 use serde::Serialize;
@@ -18,7 +18,7 @@ pub enum SimError {
     #[error(transparent)]
     Input(#[from] InputError),
     /// The run failed: divergence, singular mass matrix (exit code 1).
-    #[error("t = {time} s: {message}")]
+    #[error("t = {} s: {message}", seconds(*.time))]
     Failed {
         /// Simulated time where it happened (s).
         time: f64,
@@ -34,6 +34,16 @@ pub enum SimError {
         message: String,
     },
 }
+
+/// A time for messages: rounded to the nanosecond, so k·dt prints as 0.15, not
+/// 0.15000000000000002.
+pub fn seconds(t: f64) -> f64 {
+    (t * 1e9).round() / 1e9
+}
+
+/// Largest |ζᵢ| a run accepts: the generated sin/cos are specified to ±1e6 rad
+/// (`SIN_COS_MAX_ABS` of every generated crate); beyond it the state has diverged.
+pub const MAX_ABS_COORDINATE: f64 = 1.0e6;
 
 /// What a run reports besides its trajectory.
 #[derive(Clone, Debug, Serialize, PartialEq)]
@@ -209,14 +219,22 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
     for k in 0..=sc.samples {
         let t = k as f64 * dt;
         if let Some(i) = y.first_non_finite() {
-            let name = if i < N {
-                M::COORDINATES[i].to_string()
-            } else {
-                format!("{}_dot", M::COORDINATES[i - N])
-            };
             return Err(SimError::Failed {
                 time: t,
-                message: format!("{name} is not finite (the state diverged)"),
+                message: format!(
+                    "{} is not finite (the state diverged)",
+                    state_name::<M, N>(i)
+                ),
+            });
+        }
+        if let Some(i) = y.zeta.iter().position(|x| x.abs() > MAX_ABS_COORDINATE) {
+            return Err(SimError::Failed {
+                time: t,
+                message: format!(
+                    "|{}| = {:e} exceeds {MAX_ABS_COORDINATE:e}, the range of the generated sin/cos (the state diverged)",
+                    M::COORDINATES[i],
+                    y.zeta[i].abs()
+                ),
             });
         }
         driver.torques(k, t, &y, &mut tau)?;
@@ -253,7 +271,14 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             .map_err(|e| SimError::Failed {
                 time: t,
                 message: match e {
-                    IntegrationError::Plant(p) => format!("{p} during the step to t = {t1} s"),
+                    IntegrationError::Plant(PlantError::NonFiniteState { index }) => format!(
+                        "{} is not finite (the state diverged) during the step to t = {} s",
+                        state_name::<M, N>(index),
+                        seconds(t1)
+                    ),
+                    IntegrationError::Plant(p) => {
+                        format!("{p} during the step to t = {} s", seconds(t1))
+                    }
                     other => other.to_string(),
                 },
             })?;
@@ -269,6 +294,15 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
     summary.rejected_steps = integrator.stats.rejected;
     summary.wall_s = start.elapsed().as_secs_f64();
     Ok(Outcome { csv, summary })
+}
+
+/// The name of entry `i` of (ζ, ζ̇): a coordinate, or a coordinate with `_dot`.
+fn state_name<M: GeneratedModel<N>, const N: usize>(i: usize) -> String {
+    if i < N {
+        M::COORDINATES[i].to_string()
+    } else {
+        format!("{}_dot", M::COORDINATES[i - N])
+    }
 }
 
 /// The scenario's initial state, with zero momentum imposed if asked.
@@ -366,6 +400,29 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
         let tmp = dir.join(format!(".{name}.tmp"));
         std::fs::write(&tmp, contents).map_err(|e| io(&tmp, e))?;
         std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
+    }
+    Ok(())
+}
+
+/// Checks a closed-loop scenario against the paper model without running it (the controller
+/// settings and the initial state's dimensions); open-loop scenarios are checked when run.
+pub fn check_closed_loop(sc: &Scenario) -> Result<(), SimError> {
+    use crate::models::Shen2023;
+    if sc.model != "shen2023" {
+        return Err(sc
+            .error(
+                "model",
+                format!(
+                    "closed-loop scenarios run on shen2023 (2 joints, 4 modes), got {:?}",
+                    sc.model
+                ),
+            )
+            .into());
+    }
+    sc.controller_settings::<2>(4)?
+        .ok_or_else(|| sc.error("controller", "missing [controller]"))?;
+    if !sc.zeta.is_empty() {
+        sc.check_model(9, 2, 4, &Shen2023::COORDINATES)?;
     }
     Ok(())
 }

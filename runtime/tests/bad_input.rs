@@ -279,8 +279,7 @@ fn scenario_too_large() {
     scenario_row(
         "scenario_too_large",
         &good_with("duration = 0.1", "duration = 1e300"),
-        // scenario.rs prints the value in full (301 digits); see the table's note.
-        &["duration", "in (0, 100000]", "got 1000000000"],
+        &["duration", "in (0, 100000]", "got 1e300"],
     );
 }
 
@@ -516,6 +515,94 @@ fn run_diverges() {
         &["simulate", "scenario.toml", "--out", "out"],
         1,
         &["error: scenario.toml: t = "],
+    );
+}
+
+#[test]
+fn scenario_output_rate_nan() {
+    scenario_row(
+        "scenario_output_rate_nan",
+        &good_with("output_rate = 100.0", "output_rate = nan"),
+        &["scenario.toml:4:", "output_rate", "not above control_rate"],
+    );
+}
+
+#[test]
+fn scenario_output_rate_above_control_rate() {
+    scenario_row(
+        "scenario_output_rate_above_control_rate",
+        &good_with("output_rate = 100.0", "output_rate = 2000.0"),
+        &["output_rate", "in (0, 1000]", "got 2000"],
+    );
+}
+
+#[test]
+fn scenario_run_too_large() {
+    scenario_row(
+        "scenario_run_too_large",
+        &good_with("duration = 0.1", "duration = 100000.0")
+            .replace("control_rate = 1000.0", "control_rate = 1000000.0")
+            .replace("output_rate = 100.0", "output_rate = 1000000.0"),
+        &["duration", "at most 1000000000 samples and 2000000 rows"],
+    );
+}
+
+#[test]
+fn scenario_initial_rate_out_of_range() {
+    scenario_row(
+        "scenario_initial_rate_out_of_range",
+        &good_with(
+            "[integrator]",
+            "[initial]\nzeta_dot = [1e300, 0, 0, 0, 0, 0, 0, 0, 0]\n\n[integrator]",
+        ),
+        &["initial.zeta_dot[0]", "within ±1e6"],
+    );
+}
+
+#[test]
+fn scenario_frozen_estimator_setting_out_of_range() {
+    scenario_row(
+        "scenario_frozen_estimator_setting_out_of_range",
+        &paper_with("kind = \"wrlsm\"", "kind = \"frozen\"")
+            .replace("forgetting = 1.0", "forgetting = 7.0"),
+        &[
+            "controller.estimator.forgetting",
+            "must be in [0.5, 1]",
+            "got 7",
+        ],
+    );
+}
+
+#[test]
+fn scenario_frozen_estimator_row_weights() {
+    scenario_row(
+        "scenario_frozen_estimator_row_weights",
+        &paper_with("kind = \"wrlsm\"", "kind = \"frozen\"\nrow_weights = [1.0]"),
+        &[
+            "controller.estimator.row_weights",
+            "not used by kind = \"frozen\"",
+        ],
+    );
+}
+
+#[test]
+fn scenario_disabled_network_setting_out_of_range() {
+    scenario_row(
+        "scenario_disabled_network_setting_out_of_range",
+        &paper_with("enabled = true\nunits = 25", "enabled = false\nunits = 0"),
+        &["controller.network.units", "from 1 to 10000", "got 0"],
+    );
+}
+
+#[test]
+fn scenario_startup_modes_out_of_range() {
+    scenario_row(
+        "scenario_startup_modes_out_of_range",
+        &paper_with(
+            "[controller.td]",
+            "[controller.startup]\nkind = \"shaped\"\nduration = 1.5\nmodes = 9\n\n[controller.td]",
+        ),
+        &["controller.startup.modes", "from 1 to 4", "got 9"],
     );
 }
 
@@ -818,6 +905,76 @@ fn cli_eval_repeated_argument() {
             "'--model <MODEL>' cannot be used multiple times",
             "usage: flexarm eval",
         ],
+    );
+}
+
+/// A scenarios directory with a `paper/` profile holding `text` as `w-ann-dm5.toml` and the
+/// other shipped paper runs unchanged.
+fn profile_with(d: &Path, text: &str) {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper");
+    let dst = d.join("scenarios/paper");
+    std::fs::create_dir_all(&dst).expect("mkdir");
+    for e in std::fs::read_dir(&src).expect("paper/").flatten() {
+        std::fs::copy(e.path(), dst.join(e.file_name())).expect("copy");
+    }
+    std::fs::write(dst.join("w-ann-dm5.toml"), text).expect("write");
+}
+
+#[test]
+fn cli_reproduce_bad_run_writes_nothing() {
+    let text = paper_with("lambda = [5.0, 5.0]", "lambda = [5.0, 5.0, 5.0]");
+    cli_row(
+        "cli_reproduce_bad_run_writes_nothing",
+        &|d| profile_with(d, &text),
+        &[
+            "reproduce",
+            "--scenarios",
+            "scenarios",
+            "--out",
+            "out",
+            "--duration",
+            "0.01",
+        ],
+        2,
+        &["w-ann-dm5.toml", "controller.lambda", "needs 2 values"],
+    );
+}
+
+#[test]
+fn cli_reproduce_open_loop_run() {
+    cli_row(
+        "cli_reproduce_open_loop_run",
+        &|d| profile_with(d, GOOD),
+        &[
+            "reproduce",
+            "--scenarios",
+            "scenarios",
+            "--out",
+            "out",
+            "--duration",
+            "0.01",
+        ],
+        2,
+        &["w-ann-dm5.toml", "controller", "closed-loop runs"],
+    );
+}
+
+#[test]
+fn cli_reproduce_duration_below_one_period() {
+    cli_row(
+        "cli_reproduce_duration_below_one_period",
+        &|d| profile_with(d, &paper_with("", "")),
+        &[
+            "reproduce",
+            "--scenarios",
+            "scenarios",
+            "--duration",
+            "1e-9",
+            "--out",
+            "out",
+        ],
+        2,
+        &["duration", "shorter than one control period"],
     );
 }
 

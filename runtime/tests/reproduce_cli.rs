@@ -61,15 +61,18 @@ fn writes_every_file_and_repeats_exactly() {
     reproduce(&b);
     let summary = std::fs::read_to_string(a.join("summary.json")).expect("summary.json");
     let json: serde_json::Value = serde_json::from_str(&summary).expect("JSON");
-    for run in RUNS {
-        let m = &json["paper"][run];
+    for (profile, run) in ["paper", "improved"]
+        .into_iter()
+        .flat_map(|p| RUNS.map(|r| (p, r)))
+    {
+        let m = &json[profile][run];
         for key in KEYS {
-            assert!(m.get(key).is_some(), "paper.{run} lacks {key}");
+            assert!(m.get(key).is_some(), "{profile}.{run} lacks {key}");
         }
         for f in ["trajectory.csv", "summary.json"] {
             let (x, y) = (
-                a.join("paper").join(run).join(f),
-                b.join("paper").join(run).join(f),
+                a.join(profile).join(run).join(f),
+                b.join(profile).join(run).join(f),
             );
             let (x, y) = (
                 std::fs::read_to_string(x).expect("file"),

@@ -390,6 +390,7 @@ fn run_kick(sc: &Scenario, mut kick: Kick) -> Result<Outcome, SimError> {
 fn names_a_quantity(message: &str) -> bool {
     message.contains("mass matrix")
         || message.contains("tau")
+        || message.contains("exceeds 1e6")
         || Shen2023::COORDINATES.iter().any(|c| {
             message.contains(&format!("{c} is not finite"))
                 || message.contains(&format!("{c}_dot is not finite"))
@@ -466,13 +467,30 @@ fn diverging_plant_stops_with_time_and_quantity() {
             );
         }
     }
-    // Absurd initial rates, in the scenario file itself: the first step fails.
+    // Absurd initial rates are refused by the scenario itself, beyond the sin/cos range.
     let text = format!("{SCENARIO}[initial]\nzeta_dot = [0, 0, 0, 0, 0, 0, 0, 1e200, 0]\n");
-    assert_failed(
+    let e = Scenario::from_str(&text, "kick.toml").expect_err("out of range");
+    assert!(
+        e.to_string()
+            .contains("initial.zeta_dot[7]: must be within ±1e6"),
+        "{e}"
+    );
+}
+
+#[test]
+fn divergence_names_the_coordinate() {
+    // Rates just inside the accepted range carry the state past ±1e6 within a second; the run
+    // stops naming the coordinate, not with a singular-matrix message.
+    let text = format!("{SCENARIO}[initial]\nzeta_dot = [9e5, 0, 0, 0, 0, 0, 0, 0, 0]\n");
+    let message = assert_failed(
         run_scenario(&scenario(&text), &mut |_, _| {}),
         100.0,
         0.0,
-        0.0,
+        2.0,
+    );
+    assert!(
+        message.starts_with("|x0| = ") && message.contains("exceeds 1e6"),
+        "{message}"
     );
 }
 
