@@ -1,7 +1,6 @@
 //! Model files: a planar serial chain of beams on a base (MODEL.md §1), read from TOML.
 
 use serde::Deserialize;
-use std::fmt;
 use std::path::{Path, PathBuf};
 
 /// Most modes a flexible link may carry.
@@ -99,34 +98,8 @@ pub struct Model {
     pub links: Vec<Link>,
 }
 
-/// A model file that cannot be used, with where and why.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub struct ModelError {
-    /// The file.
-    pub file: String,
-    /// 1-based line, when known.
-    pub line: Option<usize>,
-    /// Dotted path of the offending field (`links[1].boundary`), or `<toml>` for syntax.
-    pub field: String,
-    /// What is wrong and what is allowed.
-    pub message: String,
-}
-
-impl fmt::Display for ModelError {
-    /// `file:line: field: message` on one line: line breaks inside the parts (a quoted key
-    /// holding a newline, say) are written as escapes.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let (file, field, message) = (
-            single_line(&self.file),
-            single_line(&self.field),
-            single_line(&self.message),
-        );
-        match self.line {
-            Some(line) => write!(f, "{file}:{line}: {field}: {message}"),
-            None => write!(f, "{file}: {field}: {message}"),
-        }
-    }
-}
+/// A model file that cannot be used, with where and why (`file:line: field: message`).
+pub type ModelError = flexarm_input::InputError;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -189,28 +162,9 @@ impl Model {
         name: &str,
         source: &Path,
     ) -> Result<Model, ModelError> {
-        let raw: RawModel = serde_path_to_error::deserialize(toml::Deserializer::new(text))
-            .map_err(|e| {
-                let path = e.path().to_string();
-                let inner = e.into_inner();
-                let line = inner
-                    .span()
-                    .map(|s| line_of(text, s.start))
-                    .or_else(|| locate(text, &path));
-                let (field, message) = schema_field(&path, one_line(inner.message()));
-                ModelError {
-                    file: file.to_string(),
-                    line,
-                    field,
-                    message,
-                }
-            })?;
-        let err = |field: String, message: String| ModelError {
-            line: locate(text, &field),
-            file: file.to_string(),
-            field,
-            message,
-        };
+        let src = flexarm_input::Source { file, text };
+        let raw: RawModel = src.parse()?;
+        let err = |field: String, message: String| src.error(&field, message);
         if !is_valid_name(name) {
             return Err(err(
                 "<file name>".into(),
@@ -303,7 +257,7 @@ impl Model {
         if raw.links.len() > MAX_LINKS {
             return Err(ModelError {
                 // The first table past the limit.
-                line: locate(text, &format!("links[{MAX_LINKS}]")),
+                line: src.locate(&format!("links[{MAX_LINKS}]")),
                 ..err(
                     "links".into(),
                     format!("{} links; at most {MAX_LINKS} are allowed", raw.links.len()),
@@ -413,97 +367,4 @@ fn is_valid_name(name: &str) -> bool {
 fn breaks_a_line(c: char) -> bool {
     c.is_control()
         || matches!(c, '\u{2028}' | '\u{2029}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}')
-}
-
-/// A multi-line message of the TOML parser as one line, its lines joined by "; ".
-fn one_line(message: &str) -> String {
-    message
-        .lines()
-        .map(|l| l.split_whitespace().collect::<Vec<_>>().join(" "))
-        .filter(|l| !l.is_empty())
-        .collect::<Vec<_>>()
-        .join("; ")
-}
-
-/// The field and message of a deserialization error at serde path `path`: a missing key is
-/// named itself (serde reports it at its table), an error at the root is a syntax error
-/// (`<toml>`). The same rule as the runtime's scenario files.
-fn schema_field(path: &str, message: String) -> (String, String) {
-    let root = path.is_empty() || path == ".";
-    let missing = message
-        .strip_prefix("missing field `")
-        .and_then(|m| m.split('`').next())
-        .map(str::to_string);
-    match missing {
-        Some(key) if root => (key, message),
-        Some(key) => (format!("{path}.{key}"), message),
-        None if root => ("<toml>".to_string(), format!("invalid TOML: {message}")),
-        None => (path.to_string(), message),
-    }
-}
-
-/// `s` with every line break written as an escape, so a message stays on one line.
-fn single_line(s: &str) -> std::borrow::Cow<'_, str> {
-    let breaks = |c: char| {
-        matches!(
-            c,
-            '\n' | '\r' | '\u{b}' | '\u{c}' | '\u{85}' | '\u{2028}' | '\u{2029}'
-        )
-    };
-    if !s.contains(breaks) {
-        return s.into();
-    }
-    s.chars()
-        .map(|c| {
-            if breaks(c) {
-                c.escape_default().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect::<String>()
-        .into()
-}
-
-/// 1-based line of a byte offset (offsets inside a character count as that character's line).
-fn line_of(text: &str, offset: usize) -> usize {
-    let end = offset.min(text.len());
-    text.as_bytes()[..end]
-        .iter()
-        .filter(|&&b| b == b'\n')
-        .count()
-        + 1
-}
-
-/// Line of a dotted field path (`links[1].density`), from the document's spans: the field
-/// itself, else the nearest enclosing table or array element that exists. The same method
-/// as the runtime's scenario files (`flexarm::input_file::Source::locate`).
-fn locate(text: &str, field: &str) -> Option<usize> {
-    let doc = toml_edit::ImDocument::parse(text).ok()?;
-    let mut item = doc.as_item();
-    let mut last_span = None;
-    'path: for segment in field.split('.') {
-        let (key, indices) = match segment.find('[') {
-            Some(p) => (&segment[..p], &segment[p..]),
-            None => (segment, ""),
-        };
-        if !key.is_empty() {
-            item = match item.get(key) {
-                Some(i) => i,
-                None => break,
-            };
-            last_span = item.span().or(last_span);
-        }
-        for idx in indices.split('[').filter(|s| !s.is_empty()) {
-            let Ok(i) = idx.trim_end_matches(']').parse::<usize>() else {
-                break 'path;
-            };
-            item = match item.get(i) {
-                Some(x) => x,
-                None => break 'path,
-            };
-            last_span = item.span().or(last_span);
-        }
-    }
-    last_span.map(|s| line_of(text, s.start))
 }
