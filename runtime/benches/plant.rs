@@ -61,12 +61,16 @@ fn cholesky_factor_solve(b: divan::Bencher) {
 }
 
 /// One step of the paper's composite controller (TDs, WRLSM, joint-space model, network, LQR
-/// with a warm-started Riccati re-solve every 25th step as in the paper scenarios).
-#[divan::bench(sample_count = 100, sample_size = 200)]
-fn controller_step(b: divan::Bencher) {
+/// with a warm-started Riccati re-solve every 25th step as in the paper scenarios), and of the
+/// improved profile's (full-model inverse dynamics, momentum estimator, modal-reference LQR
+/// re-solved every 10th step).
+#[divan::bench(sample_count = 100, sample_size = 200, args = ["paper", "improved"])]
+fn controller_step(b: divan::Bencher, profile: &str) {
     use flexarm::control::composite::{CompositeController, Measurement};
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join(format!("../scenarios/{profile}/w-ann-dm5.toml"));
     let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let period = 1.0 / scenario.control_rate;
     let settings = scenario
         .controller_settings::<2>(4)
         .expect("valid")
@@ -75,7 +79,7 @@ fn controller_step(b: divan::Bencher) {
         .unwrap_or_else(|e| panic!("{e}"));
     let mut t = 0.0;
     b.bench_local(|| {
-        t += 4e-4;
+        t += period;
         let meas = Measurement {
             zeta: &ZETA,
             zeta_dot: &ZETA_DOT,
@@ -91,6 +95,19 @@ fn controller_step(b: divan::Bencher) {
 #[divan::bench(sample_count = 5)]
 fn closed_loop_paper_10s(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
+    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    b.bench(|| {
+        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
+            .expect("runs")
+            .summary
+            .evaluations
+    });
+}
+
+/// The improved profile's W-ANN run at ΔM = 5, 10 s at its 1 kHz, without writing files.
+#[divan::bench(sample_count = 5)]
+fn closed_loop_improved_10s(b: divan::Bencher) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/improved/w-ann-dm5.toml");
     let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
     b.bench(|| {
         flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})

@@ -129,7 +129,6 @@ impl<
                 let _ = write!(c, ",{}", group.replace("{}", &i.to_string()));
             }
         }
-        c.push_str(",gain_scale");
         c
     }
 
@@ -152,7 +151,6 @@ impl<
             .chain(&f)
             .chain(&d.tau_slow)
             .chain(&d.tau_fast)
-            .chain(std::iter::once(&d.gain_scale))
         {
             let _ = write!(out, ",{v:?}");
         }

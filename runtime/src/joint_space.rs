@@ -189,6 +189,32 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         Ok((m, h))
     }
 
+    /// The joint torques τ = S θ̈ + g that give the joints the acceleration θ̈ at (ν, ν̇), the
+    /// modes moving freely: from the modal rows q̈ = −M*_ff⁻¹(M*_fr θ̈ + (H*ν̇)_f + K q),
+    /// S = M*_rr − M*_rf M*_ff⁻¹ M*_fr (the joints' high-frequency inertia) and
+    /// g = (H*ν̇)_r − M*_rf M*_ff⁻¹((H*ν̇)_f + K q): the full model, no time-scale split.
+    pub fn joint_inverse_dynamics(
+        &self,
+        ws: &mut JointSpaceWorkspace<N>,
+        nu: &[f64; NV],
+        nu_dot: &[f64; NV],
+    ) -> Result<(SMatrix<f64, NR, NR>, SVector<f64, NR>), PlantError> {
+        let (m, h) = self.mass_and_coriolis(ws, nu, nu_dot)?;
+        let hv = h * SVector::<f64, NV>::from(*nu_dot);
+        let mff: SMatrix<f64, NF, NF> = m.fixed_view::<NF, NF>(NR, NR).into_owned();
+        let mfr: SMatrix<f64, NF, NR> = m.fixed_view::<NF, NR>(NR, 0).into_owned();
+        let mrr: SMatrix<f64, NR, NR> = m.fixed_view::<NR, NR>(0, 0).into_owned();
+        let chol = Cholesky::new(mff).ok_or(PlantError::SingularMassMatrix)?;
+        let x = chol.solve(&mfr);
+        let mut modal = SVector::<f64, NF>::zeros();
+        for i in 0..NF {
+            modal[i] = hv[NR + i] + M::STIFFNESS[BASE + NR + i] * nu[NR + i];
+        }
+        let y = chol.solve(&modal);
+        let hr: SVector<f64, NR> = hv.fixed_rows::<NR>(0).into_owned();
+        Ok((mrr - mfr.transpose() * x, hr - mfr.transpose() * y))
+    }
+
     /// Frequencies (rad/s, ascending) of the modes with the joints held at θ and q = 0: the
     /// generalized eigenvalues of (K_ff, M*_ff).
     pub fn held_joint_frequencies(

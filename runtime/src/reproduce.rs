@@ -376,7 +376,7 @@ pub fn report(all: &BTreeMap<String, Profile>, figures: &BTreeMap<String, Vec<St
     r
 }
 
-/// What limits the improved profile on the tracking claims, from its own figures; the
+/// What limits the improved profile on the vibration claims, from its own figures; the
 /// experiments behind each of its settings are cited in scenarios/improved/*.toml.
 fn limits(p: &Profile) -> String {
     let mut r = String::from("\n## What limits the improved profile\n\n");
@@ -385,32 +385,37 @@ fn limits(p: &Profile) -> String {
             .map(|m| m.max_abs_error_last_2s.iter().copied().fold(0.0, f64::max))
     };
     let mode = |run: &str| p.get(run).map(|m| m.rms_mode1_after_2s[1]);
-    if let (Some(w), Some(a), Some(mw), Some(mo)) = (
-        worst("w-ann-dm0.5"),
-        worst("ann-dm0.5"),
-        mode("w-ann-dm0.5"),
-        mode("lqr-off-dm0.5"),
+    if let (Some(w), Some(on), Some(off), Some(ann)) = (
+        worst("w-ann-dm5"),
+        mode("w-ann-dm5"),
+        mode("lqr-off-dm5"),
+        mode("ann-dm5"),
     ) {
         let _ = writeln!(
             r,
-            "- Tracking to 0.01 rad is missed by the vibration of link 2's first mode, not by the \
-             payload: at ΔM = 0.5 the worst error over the last 2 s is {w:.4} rad (W-ANN) and \
-             {a:.4} rad (ANN) while link 2's first mode still swings with an RMS of {mw:.3} m \
-             after 2 s ({mo:.3} m with the LQR off). The mode (2.1–2.6 rad/s with the joints \
-             held at 1.5 kg) is slower than the joint loop, so its reaction torque on the joints \
-             is what the joint error follows."
+            "- The joints track: the law inverts the full joint-space model at the measured \
+             modes, so W-ANN at ΔM = 5 stays within {w:.4} rad of the path over the last 2 s. \
+             The links do not settle: link 2's first mode (2.1–2.6 rad/s at 1.5 kg, \
+             1.3–1.9 rad/s at 6 kg with the joints held) keeps the vibration the start-up gave \
+             it, with an RMS after 2 s of {on:.3} m (W-ANN), {ann:.3} m (ANN) and {off:.3} m \
+             with the LQR off at ΔM = 5: the estimator and the LQR change it by {:.1} % at most.",
+            100.0 * (on - off).abs().max((ann - on).abs()) / off
         );
     }
     r.push_str(
         "- The start-up excites it: moving the joints 1 rad onto the path within the 2 s window \
-         is shorter than one period of the mode and bends link 2 by metres. A polynomial \
-         start-up shaped on the linear model to cancel the residual vibration left more \
-         (the deflections are far outside the model it is shaped on); slower blends settle \
-         (a 5 s blend tracks within 0.0024 rad afterwards) but only after the 2 s window.\n\
-         - The LQR acting through the joint reference damps the mode (the LQR-off runs vibrate \
-         2.5–4 times more), but damping it faster needs joint excursions that the 0.01 rad band \
-         forbids, and its more aggressive settings destabilise W-ANN at 6 kg (torque RMS 1e3–6e3 \
-         N·m). The sweeps and their figures are in the comments of scenarios/improved/*.toml.\n",
+         is shorter than one period of the mode and bends link 2 by metres, far outside the \
+         small-deflection model. A polynomial start-up shaped on the linear model to cancel the \
+         residual vibration left more of it (1.2 m), slower blends track only after the 2 s \
+         window.\n\
+         - Damping the mode takes joint motion, which tracking to 0.01 rad forbids: with the \
+         LQR acting through the joint reference, a ρ weight of 1e4 halves the link-2 mode \
+         (0.81 against 1.77 m at ΔM = 0.5) but moves the joints 0.046 rad off the path; 1e6 \
+         still costs 0.021 rad for a 9 % reduction; only 1e8, the setting used, keeps the runs \
+         in the band. This is MODEL.md §6's finding: once the joints track tightly their motion \
+         fixes the modal accelerations, so no joint-torque law reaches claims 3 (vibration) and \
+         5 on this plant. The sweeps and their figures are in the comments of \
+         scenarios/improved/*.toml.\n",
     );
     r
 }

@@ -2,7 +2,7 @@
 //! initial state and the open-loop torque input. Unknown keys and out-of-range values are
 //! errors naming the file, line and field.
 
-use crate::control::composite::{LqrKind, LqrSettings, Manifold, NetworkSettings};
+use crate::control::composite::{InverseDynamics, LqrKind, LqrSettings, Manifold, NetworkSettings};
 use crate::control::payload_estimator::{EstimatorSettings, Regression};
 use crate::control::startup::Startup;
 use crate::control::ControllerSettings;
@@ -47,7 +47,7 @@ struct RawController {
     boundary_layer: Option<f64>,
     rates: Option<RawRates>,
     startup: Option<RawStartup>,
-    hf_gain_cap: Option<f64>,
+    inverse_dynamics: Option<RawInverseDynamics>,
     td: Option<RawTd>,
     estimator: Option<RawEstimator>,
     network: Option<RawNetwork>,
@@ -73,6 +73,13 @@ enum RawStartup {
         modes: Option<i64>,
         robust: Option<bool>,
     },
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+enum RawInverseDynamics {
+    Slow,
+    Full,
 }
 
 #[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
@@ -837,10 +844,10 @@ impl Scenario {
             measured_rates: c.rates.unwrap_or(RawRates::Td) == RawRates::Measured,
             td,
             period,
-            hf_gain_cap: c
-                .hf_gain_cap
-                .map(|v| scalar("controller.hf_gain_cap", v, 0.01, 2.0))
-                .transpose()?,
+            inverse_dynamics: match c.inverse_dynamics.unwrap_or(RawInverseDynamics::Slow) {
+                RawInverseDynamics::Slow => InverseDynamics::Slow,
+                RawInverseDynamics::Full => InverseDynamics::Full,
+            },
             startup: match &c.startup {
                 None | Some(RawStartup::None) => Startup::None,
                 Some(RawStartup::Blend { duration }) => Startup::Blend {

@@ -215,7 +215,7 @@ fn closed_loop_scenario_through_the_binary() {
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).expect("trajectory.csv");
     let header = csv.lines().next().expect("header");
     assert!(
-        header.contains(",m_hat,") && header.ends_with("tau_fast2,gain_scale"),
+        header.contains(",m_hat,") && header.ends_with("tau_fast2"),
         "{header}"
     );
     assert_eq!(csv.lines().count(), 1 + 21);

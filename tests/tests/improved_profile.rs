@@ -1,6 +1,7 @@
-//! What the improved profile (scenarios/improved/) achieves, held as regressions: the payload
-//! within 2 % in under 0.5 s at ΔM = 5, and the LQR halving (at least) link 2's first-mode
-//! vibration at ΔM = 5. The 2-s settling claims it misses are reported by `flexarm reproduce`.
+//! The improved profile (scenarios/improved/) against the reproduction issue's acceptance: the
+//! payload within 2 % in under 0.5 s at ΔM = 5; W-ANN and ANN settled (0.01 rad) within 2 s at
+//! ΔM = 0.5; at ΔM = 5 W-ANN no later than ANN, and within 3 s. The vibration claims it misses
+//! are reported by `flexarm reproduce`.
 
 use flexarm::closed_loop::run_closed;
 use flexarm::models::Shen2023;
@@ -20,6 +21,32 @@ fn run(name: &str, duration: Option<f64>) -> RunMetrics {
     metrics(&o.csv, sc.payload, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
+/// The four W-ANN and ANN runs at full length, two at a time.
+fn tracking_runs() -> [RunMetrics; 4] {
+    let names = ["w-ann-dm0.5", "ann-dm0.5", "w-ann-dm5", "ann-dm5"];
+    std::thread::scope(|s| {
+        let first: Vec<_> = names[..2]
+            .iter()
+            .map(|n| s.spawn(move || run(n, None)))
+            .collect();
+        let mut out: Vec<RunMetrics> = first.into_iter().map(|h| h.join().expect("run")).collect();
+        let second: Vec<_> = names[2..]
+            .iter()
+            .map(|n| s.spawn(move || run(n, None)))
+            .collect();
+        out.extend(second.into_iter().map(|h| h.join().expect("run")));
+        out.try_into().expect("four runs")
+    })
+}
+
+/// The later joint's settling time (infinite if a joint never settles).
+fn settled(m: &RunMetrics) -> f64 {
+    m.track_settle_s
+        .iter()
+        .map(|t| t.unwrap_or(f64::INFINITY))
+        .fold(0.0, f64::max)
+}
+
 #[test]
 fn payload_estimate_settles_within_half_a_second_at_dm5() {
     let m = run("w-ann-dm5", Some(1.0));
@@ -29,14 +56,31 @@ fn payload_estimate_settles_within_half_a_second_at_dm5() {
 }
 
 #[test]
-fn lqr_at_least_halves_link_2_first_mode_vibration_at_dm5() {
-    let (on, off) = std::thread::scope(|s| {
-        let on = s.spawn(|| run("w-ann-dm5", None));
-        let off = s.spawn(|| run("lqr-off-dm5", None));
-        (on.join().expect("run"), off.join().expect("run"))
-    });
-    let (on, off) = (on.rms_mode1_after_2s[1], off.rms_mode1_after_2s[1]);
-    assert!(off >= 2.0 * on, "LQR off {off} m, on {on} m");
+fn tracking_settles_as_the_acceptance_asks() {
+    let [w_small, a_small, w_large, a_large] = tracking_runs();
+    // ΔM = 0.5: both W-ANN and ANN within 0.01 rad from before 2 s to the end.
+    assert!(
+        settled(&w_small) < 2.0,
+        "W-ANN ΔM = 0.5: {:?}",
+        w_small.track_settle_s
+    );
+    assert!(
+        settled(&a_small) < 2.0,
+        "ANN ΔM = 0.5: {:?}",
+        a_small.track_settle_s
+    );
+    // ΔM = 5: W-ANN no later than ANN, and within 3 s.
+    assert!(
+        settled(&w_large) <= settled(&a_large),
+        "{:?} vs {:?}",
+        w_large.track_settle_s,
+        a_large.track_settle_s
+    );
+    assert!(
+        settled(&w_large) < 3.0,
+        "W-ANN ΔM = 5: {:?}",
+        w_large.track_settle_s
+    );
 }
 
 /// The improved w-ann-dm5 file with `from` replaced by `to`, as a scenario's controller settings.
@@ -68,7 +112,7 @@ fn startup_and_lqr_kind_are_validated() {
     );
     let short = settings_with("duration = 1.5", "duration = 0.0").expect_err("zero duration");
     assert!(short.contains("controller.startup.duration"), "{short}");
-    let q = settings_with("1000.0, 1000.0, 1.0, 1.0]", "1000.0]").expect_err("short Q");
+    let q = settings_with("1e8, 1e8, 1.0, 1.0]", "1e8]").expect_err("short Q");
     assert!(
         q.contains("controller.lqr.q") && q.contains("needs 12"),
         "{q}"

@@ -54,6 +54,19 @@ pub enum LqrKind {
     Reference,
 }
 
+/// The model the tracking law of eq. 35 inverts.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum InverseDynamics {
+    /// The paper's slow subsystem M̄rr, H̄rr at q = 0 (rigid, quasi-static modes); Kv a torque
+    /// gain.
+    Slow,
+    /// The full joint-space model at the measured modes (`joint_inverse_dynamics`): the joint
+    /// accelerations are set exactly, Kv is an acceleration gain θ̈ = θ̈r − Kv s. For plants
+    /// whose lowest mode is slower than the joint loop, where the slow model misses the
+    /// vibrating links' reaction.
+    Full,
+}
+
 /// LQR settings (eqs. 43–45).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LqrSettings {
@@ -99,10 +112,8 @@ pub struct ControllerSettings<const NR: usize> {
     pub period: f64,
     /// How the reference joins the path from the initial angles.
     pub startup: Startup,
-    /// Cap on ρ(N̄rr G)·T, G = M̄rr Λ + Kv the law's velocity gain on the joints'
-    /// high-frequency inertia: Λ and Kv are scaled down together when it would be exceeded
-    /// (a zero-order hold is unstable above 2). None: the gains as set.
-    pub hf_gain_cap: Option<f64>,
+    /// The model the tracking law inverts.
+    pub inverse_dynamics: InverseDynamics,
 }
 
 /// What one control step reports (for trajectory.csv).
@@ -128,8 +139,6 @@ pub struct Diagnostics<const NR: usize> {
     pub tau_slow: [f64; NR],
     /// τ_f.
     pub tau_fast: [f64; NR],
-    /// Factor applied to Λ and Kv by the high-frequency gain cap (1 without one).
-    pub gain_scale: f64,
 }
 
 /// Why a control step failed.
@@ -356,13 +365,7 @@ impl<
         let sp = model
             .singular_perturbation(&mut self.ws, &theta, &theta_dot)
             .map_err(|_| ControlError::Model)?;
-        let scale = match s.hf_gain_cap {
-            Some(cap) => hf_gain_scale(&sp, &s.lambda, &s.kv, s.period, cap),
-            None => 1.0,
-        };
-        d.gain_scale = scale;
-        let lambda: [f64; NR] = std::array::from_fn(|i| scale * s.lambda[i]);
-        let kv: [f64; NR] = std::array::from_fn(|i| scale * s.kv[i]);
+        let (lambda, kv) = (s.lambda, s.kv);
         for i in 0..NR {
             // Logged against the paper's path; the law tracks the (blended) reference.
             d.e[i] = theta[i] - path[i];
@@ -381,14 +384,30 @@ impl<
         }
         let tdr = SVector::<f64, NR>::from(d.theta_dot_r);
         let tddr = SVector::<f64, NR>::from(d.theta_ddot_r);
-        let model_torque = sp.m_rr * tddr + sp.h_rr * tdr;
+        let sv = SVector::<f64, NR>::from(d.s);
+        let kvs = SVector::<f64, NR>::from_fn(|i, _| kv[i] * sv[i]);
+        // Eq. 35 on the slow model, or on the full joint-space model at the measured modes
+        // with Kv acting in acceleration space (θ̈ = θ̈r − Kv s).
+        let model_torque = match s.inverse_dynamics {
+            InverseDynamics::Slow => sp.m_rr * tddr + sp.h_rr * tdr - kvs,
+            InverseDynamics::Full => {
+                let mut nu = [0.0; NV];
+                let mut nu_dot = [0.0; NV];
+                nu.copy_from_slice(&meas.zeta[3..]);
+                nu_dot.copy_from_slice(&rate[3..]);
+                let (inertia, bias) = model
+                    .joint_inverse_dynamics(&mut self.ws, &nu, &nu_dot)
+                    .map_err(|_| ControlError::Model)?;
+                inertia * (tddr - kvs) + bias
+            }
+        };
         for i in 0..NR {
             let robust = if s.boundary_layer > 0.0 {
                 s.epsilon_m * (d.s[i] / s.boundary_layer).clamp(-1.0, 1.0)
             } else {
                 s.epsilon_m * sgn(d.s[i])
             };
-            d.tau_slow[i] = model_torque[i] + d.f_hat[i] - kv[i] * d.s[i] - robust;
+            d.tau_slow[i] = model_torque[i] + d.f_hat[i] - robust;
         }
         // Fast law, eq. 45 (errata): τ_f = −K L, L = [z − z̄; μ ż], z = q/μ².
         if let Some(lqr) = s.lqr.as_ref().filter(|l| l.kind == LqrKind::Torque) {
@@ -439,48 +458,7 @@ impl<const NR: usize> Default for Diagnostics<NR> {
             theta_ddot_r: z,
             tau_slow: z,
             tau_fast: z,
-            gain_scale: 1.0,
         }
-    }
-}
-
-/// The factor α ≤ 1 that keeps ρ(N̄rr (M̄rr αΛ + αKv))·T at or below `cap`.
-fn hf_gain_scale<const NR: usize, const NF: usize>(
-    sp: &SingularPerturbation<NR, NF>,
-    lambda: &[f64; NR],
-    kv: &[f64; NR],
-    period: f64,
-    cap: f64,
-) -> f64 {
-    let g = SMatrix::<f64, NR, NR>::from_fn(|i, j| {
-        sp.m_rr[(i, j)] * lambda[j] + if i == j { kv[i] } else { 0.0 }
-    });
-    let rho = spectral_radius(&(sp.n_rr * g));
-    if rho * period > cap {
-        cap / (rho * period)
-    } else {
-        1.0
-    }
-}
-
-/// Spectral radius: closed form for 2×2, the induced ∞-norm (an upper bound) otherwise.
-fn spectral_radius<const NR: usize>(a: &SMatrix<f64, NR, NR>) -> f64 {
-    if NR == 2 {
-        let (tr, det) = (
-            a[(0, 0)] + a[(1, 1)],
-            a[(0, 0)] * a[(1, 1)] - a[(0, 1)] * a[(1, 0)],
-        );
-        let disc = tr * tr - 4.0 * det;
-        if disc >= 0.0 {
-            let r = disc.sqrt();
-            (0.5 * (tr + r)).abs().max((0.5 * (tr - r)).abs())
-        } else {
-            det.abs().sqrt()
-        }
-    } else {
-        (0..NR)
-            .map(|i| (0..NR).map(|j| a[(i, j)].abs()).sum::<f64>())
-            .fold(0.0, f64::max)
     }
 }
 
