@@ -1,10 +1,13 @@
-//! Shared fixtures for the physics tests: model files, random states, matrix assembly.
+//! Shared fixtures for the physics tests: model files, random states, matrix assembly; and
+//! the TOML mutation engine of the parser fuzz tests.
 
 use flexarm::GeneratedModel;
 use flexarm_codegen::Model;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::path::PathBuf;
+
+pub mod toml_mutation;
 
 /// The workspace root.
 pub fn workspace_root() -> PathBuf {
