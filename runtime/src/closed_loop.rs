@@ -116,6 +116,19 @@ impl<
         Ok(())
     }
 
+    fn counters(&self) -> Vec<(&'static str, u64)> {
+        match self.controller.estimator() {
+            Some(e) => vec![
+                ("estimator_updates", e.updates),
+                ("estimator_skipped_low_excitation", e.low_excitation),
+                ("estimator_skipped_non_finite", e.non_finite),
+                ("estimator_saturated", e.saturated),
+                ("estimator_covariance_capped", e.covariance_capped),
+            ],
+            None => Vec::new(),
+        }
+    }
+
     fn columns(&self) -> String {
         let mut c = String::new();
         for group in ["theta{}_d", "theta{}_r", "e{}", "s{}"] {

@@ -82,6 +82,9 @@ pub struct Summary {
     pub max_abs_tau: Vec<f64>,
     /// Final ζ.
     pub final_zeta: Vec<f64>,
+    /// What the driver counted (a closed loop: the estimator's skipped and clamped updates).
+    #[serde(skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub controller_counters: std::collections::BTreeMap<String, u64>,
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
     pub wall_s: f64,
 }
@@ -125,6 +128,10 @@ pub trait Driver<const N: usize> {
     /// Extra CSV values of the last sample, each with a leading comma.
     fn values(&mut self, _t: f64, _y: &State<N>, _out: &mut String) -> Result<(), SimError> {
         Ok(())
+    }
+    /// Counters for summary.json at the end of the run.
+    fn counters(&self) -> Vec<(&'static str, u64)> {
+        Vec::new()
     }
 }
 
@@ -213,6 +220,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         max_abs_energy_change: 0.0,
         max_abs_tau: vec![0.0; joints],
         final_zeta: vec![],
+        controller_counters: Default::default(),
         wall_s: 0.0,
     };
     let dt = 1.0 / sc.control_rate;
@@ -292,6 +300,11 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
     summary.evaluations = integrator.stats.evaluations;
     summary.accepted_steps = integrator.stats.accepted;
     summary.rejected_steps = integrator.stats.rejected;
+    summary.controller_counters = driver
+        .counters()
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect();
     summary.wall_s = start.elapsed().as_secs_f64();
     Ok(Outcome { csv, summary })
 }

@@ -189,3 +189,24 @@ fn variants_run() {
         assert!(last.iter().all(|v| v.is_finite()), "{name}");
     }
 }
+
+#[test]
+fn summary_counts_the_estimators_updates() {
+    let mut sc = scenario("scenarios/paper/w-ann-dm5.toml");
+    sc.samples = 1000;
+    sc.duration = 0.4;
+    let c = run(&sc).summary.controller_counters;
+    let get = |k: &str| *c.get(k).unwrap_or_else(|| panic!("{k} in {c:?}"));
+    assert_eq!(
+        get("estimator_updates")
+            + get("estimator_skipped_low_excitation")
+            + get("estimator_skipped_non_finite"),
+        1001,
+        "one estimator sample per control sample: {c:?}"
+    );
+    assert_eq!(get("estimator_skipped_non_finite"), 0);
+    let mut frozen = scenario("scenarios/paper/ann-dm5.toml");
+    frozen.samples = 25;
+    frozen.duration = 0.01;
+    assert!(run(&frozen).summary.controller_counters.is_empty());
+}

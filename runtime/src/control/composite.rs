@@ -263,6 +263,11 @@ impl<
         })
     }
 
+    /// The payload estimator with its counters (None for a frozen estimate).
+    pub fn estimator(&self) -> Option<&PayloadEstimator> {
+        self.estimator.as_ref().map(|(_, e)| e)
+    }
+
     /// Current payload estimate.
     pub fn payload_estimate(&self) -> f64 {
         match &self.estimator {
