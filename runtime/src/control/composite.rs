@@ -10,7 +10,7 @@ use super::payload_estimator::{
     regression_rows, EstimatorSettings, PayloadEstimator, Regression, RegressionBuffers,
 };
 use super::rbf_network::{RbfLayout, RbfNetwork};
-use super::reference::{paper_path, SinusoidalPath};
+use super::reference::{paper_path, SinusoidalPath, PAPER_OMEGA};
 use super::startup::{PlanError, Startup, Transition};
 use crate::joint_space::{JointSpaceModel, JointSpaceWorkspace, SingularPerturbation};
 use crate::model::GeneratedModel;
@@ -331,7 +331,7 @@ impl<
             if self.reference_gain.is_none() || self.tick.is_multiple_of(lqr.update_every) {
                 let theta: [f64; NR] = std::array::from_fn(|i| meas.zeta[3 + i]);
                 let (a, b, forced) = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat)
-                    .modal_reference_system::<NA>(&mut self.ws, &theta, PATH_OMEGA)
+                    .modal_reference_system::<NA>(&mut self.ws, &theta, PAPER_OMEGA)
                     .map_err(|_| ControlError::Model)?;
                 let previous = self.reference_gain.as_ref().map(|(g, _)| g);
                 self.reference_gain = Some((care(&a, &b, lqr, previous)?, forced));
@@ -340,7 +340,8 @@ impl<
             // Deviation from the modes' forced response to the reference (q = −F θ̈r, and
             // q̇ = −F θr⃛ = F Ω² θ̇r for the sinusoidal path), like z − z̄ in eq. 45.
             let qf = -(forced * SVector::<f64, NR>::from(theta_ddot_d));
-            let qf_dot = forced * SVector::<f64, NR>::from(theta_dot_d) * (PATH_OMEGA * PATH_OMEGA);
+            let qf_dot =
+                forced * SVector::<f64, NR>::from(theta_dot_d) * (PAPER_OMEGA * PAPER_OMEGA);
             let mut x = SVector::<f64, NA>::zeros();
             for j in 0..NF {
                 x[j] = meas.zeta[3 + NR + j] - qf[j];
@@ -370,7 +371,7 @@ impl<
         let sp = model
             .singular_perturbation(&mut self.ws, &theta, &theta_dot)
             .map_err(|_| ControlError::Model)?;
-        let (lambda, kv) = (s.lambda, s.kv);
+        let (lambda, kv) = (&s.lambda, &s.kv);
         for i in 0..NR {
             // Logged against the paper's path; the law tracks the (blended) reference.
             d.e[i] = theta[i] - path[i];
@@ -502,9 +503,6 @@ fn blended<const NR: usize>(
     }
     out
 }
-
-/// Ω of the paper's path (rad/s).
-const PATH_OMEGA: f64 = 0.2 * std::f64::consts::PI;
 
 /// The path plus the planned transition's offset δ.
 fn shaped<const NR: usize>(t: f64, plan: &Transition) -> ([f64; NR], [f64; NR], [f64; NR]) {

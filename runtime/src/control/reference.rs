@@ -2,6 +2,9 @@
 
 use nalgebra::Complex;
 
+/// Ω of the paper's path θd = [cos Ωt, 1 + sin Ωt] (rad/s).
+pub const PAPER_OMEGA: f64 = 0.2 * std::f64::consts::PI;
+
 /// Joint paths θd,i(t) = cᵢ + Aᵢ sin(Ω t + φᵢ), one frequency for all joints.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SinusoidalPath {
@@ -22,7 +25,7 @@ impl SinusoidalPath {
             offset: vec![0.0, 1.0],
             amplitude: vec![1.0, 1.0],
             phase: vec![std::f64::consts::FRAC_PI_2, 0.0],
-            omega: 0.2 * std::f64::consts::PI,
+            omega: PAPER_OMEGA,
         }
     }
 
@@ -56,7 +59,7 @@ impl SinusoidalPath {
 
 /// The paper's path θd = [cos 0.2πt, 1 + sin 0.2πt] (MODEL.md §4), with its derivatives.
 pub fn paper_path(t: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
-    let w = 0.2 * std::f64::consts::PI;
+    let w = PAPER_OMEGA;
     let (s, c) = (w * t).sin_cos();
     ([c, 1.0 + s], [-w * s, w * c], [-w * w * c, -w * w * s])
 }
