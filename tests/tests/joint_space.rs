@@ -312,3 +312,41 @@ fn modal_reference_system_has_the_held_joint_modes_and_a_double_integrator() {
     let qdd = a.fixed_view::<4, 4>(4, 0) * q + b.fixed_view::<4, 2>(4, 0) * acc;
     assert!((qdd + q * 0.25).norm() < 1e-10 * q.norm(), "q̈ = −Ω² q");
 }
+
+#[test]
+fn joint_inverse_dynamics_gives_the_asked_joint_accelerations() {
+    // τ = S θ̈ + g applied to the full 9-coordinate plant at zero momentum makes the joints
+    // accelerate at exactly θ̈, whatever the modes do.
+    let mut r = rng(33);
+    for payload in [1.5, 6.0] {
+        let plant = Plant::<Shen2023, N>::new(payload, &[], Disturbance::None);
+        let reduced = Reduced::new(payload);
+        let mut ws = JointSpaceWorkspace::default();
+        for k in 0..20 {
+            let (zeta, mut zeta_dot) = random_state::<Shen2023, N>(&mut r);
+            zero_momentum::<Shen2023, N>(&zeta, &mut zeta_dot, payload)
+                .expect("base block invertible");
+            let target = SVector::<f64, 2>::new(0.7 - 0.1 * k as f64, -1.3 + 0.2 * k as f64);
+            let (s, g) = reduced
+                .joint_inverse_dynamics(&mut ws, &nu_of(&zeta), &nu_of(&zeta_dot))
+                .expect("inverse dynamics");
+            let tau = s * target + g;
+            let acc = plant
+                .accelerations(
+                    &mut PlantWorkspace::default(),
+                    0.0,
+                    &zeta,
+                    &zeta_dot,
+                    &[tau[0], tau[1]],
+                )
+                .expect("solve");
+            for i in 0..2 {
+                let err = (acc[3 + i] - target[i]).abs();
+                assert!(
+                    err < 1e-9 * (1.0 + target[i].abs()),
+                    "{payload} kg, joint {i}: {err:e}"
+                );
+            }
+        }
+    }
+}
