@@ -39,6 +39,9 @@ pub enum PlanError {
     /// A mode frequency equals the path's, so the path has no steady forced response.
     #[error("a shaped mode at {0} rad/s resonates with the path")]
     Resonant(f64),
+    /// More conditions than the evaluator's fixed scratch holds (degree ≤ 31).
+    #[error("{0} shaped conditions need a polynomial above degree 31; shape fewer modes")]
+    TooManyModes(usize),
 }
 
 /// A planned transition: per joint the Bernstein coefficients of δ(τ), τ = t/T, and of its
@@ -70,6 +73,9 @@ impl Transition {
         let per_mode = if robust { 4 } else { 2 };
         let free = per_mode * frequencies.len();
         let degree = free + 5;
+        if degree > MAX_DEGREE {
+            return Err(PlanError::TooManyModes(free));
+        }
         let dd = (degree * (degree - 1)) as f64;
         // ∫₀¹ e^{−iωTτ} B(τ) dτ and ∫₀¹ τ e^{−iωTτ} B(τ) dτ for the degree − 2 basis.
         let moments: Vec<_> = frequencies
@@ -159,9 +165,12 @@ impl Transition {
     }
 }
 
+/// Highest polynomial degree a transition may have (the evaluator's scratch size − 1).
+const MAX_DEGREE: usize = 31;
+
 /// A Bernstein polynomial at x ∈ [0, 1] (fixed-size scratch: degree ≤ 31, no allocation).
 fn de_casteljau(b: &[f64], x: f64) -> f64 {
-    let mut w = [0.0; 32];
+    let mut w = [0.0; MAX_DEGREE + 1];
     let n = b.len();
     w[..n].copy_from_slice(b);
     for r in 1..n {
@@ -251,6 +260,17 @@ mod tests {
                 assert_eq!(end, [0.0, 0.0, 0.0]);
             }
         }
+    }
+
+    #[test]
+    fn too_many_conditions_are_refused() {
+        let path = SinusoidalPath::paper();
+        let w: Vec<f64> = (1..=7).map(|k| 2.0 * k as f64).collect();
+        assert_eq!(
+            Transition::plan(&path, &[0.0, 0.0], 2.0, &w, true),
+            Err(PlanError::TooManyModes(28))
+        );
+        assert!(Transition::plan(&path, &[0.0, 0.0], 2.0, &w[..6], true).is_ok());
     }
 
     #[test]
