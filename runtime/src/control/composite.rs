@@ -368,18 +368,25 @@ impl<
         let theta: [f64; NR] = std::array::from_fn(|i| meas.zeta[3 + i]);
         let theta_dot: [f64; NR] = std::array::from_fn(|i| rate[3 + i]);
         let model = JointSpaceModel::<M, N, NV, NR, NF>::new(m_hat);
-        let sp = model
-            .singular_perturbation(&mut self.ws, &theta, &theta_dot)
-            .map_err(|_| ControlError::Model)?;
-        let (lambda, kv) = (&s.lambda, &s.kv);
+        // The slow and fast subsystems, formed only when the slow law or eq. 45 needs them.
+        let torque_lqr = s.lqr.as_ref().filter(|l| l.kind == LqrKind::Torque);
+        let sp = if s.inverse_dynamics == InverseDynamics::Slow || torque_lqr.is_some() {
+            Some(
+                model
+                    .singular_perturbation(&mut self.ws, &theta, &theta_dot)
+                    .map_err(|_| ControlError::Model)?,
+            )
+        } else {
+            None
+        };
         for i in 0..NR {
             // Logged against the paper's path; the law tracks the (blended) reference.
             d.e[i] = theta[i] - path[i];
             let e = theta[i] - theta_d[i];
             let e_dot = theta_dot[i] - theta_dot_d[i];
-            d.s[i] = e_dot + lambda[i] * e;
-            d.theta_dot_r[i] = theta_dot_d[i] - lambda[i] * e;
-            d.theta_ddot_r[i] = theta_ddot_d[i] - lambda[i] * e_dot;
+            d.s[i] = e_dot + s.lambda[i] * e;
+            d.theta_dot_r[i] = theta_dot_d[i] - s.lambda[i] * e;
+            d.theta_ddot_r[i] = theta_ddot_d[i] - s.lambda[i] * e_dot;
         }
         if let Some(net) = &mut self.network {
             // Network input x = (θ0, θ1, θ2), measured (eq. 32).
@@ -391,12 +398,13 @@ impl<
         let tdr = SVector::<f64, NR>::from(d.theta_dot_r);
         let tddr = SVector::<f64, NR>::from(d.theta_ddot_r);
         let sv = SVector::<f64, NR>::from(d.s);
-        let kvs = SVector::<f64, NR>::from_fn(|i, _| kv[i] * sv[i]);
+        let kvs = SVector::<f64, NR>::from_fn(|i, _| s.kv[i] * sv[i]);
         // Eq. 35 on the slow model, or on the full joint-space model at the measured modes
         // with Kv acting in acceleration space (θ̈ = θ̈r − Kv s).
-        let model_torque = match s.inverse_dynamics {
-            InverseDynamics::Slow => sp.m_rr * tddr + sp.h_rr * tdr - kvs,
-            InverseDynamics::Full => {
+        let model_torque = match (s.inverse_dynamics, &sp) {
+            (InverseDynamics::Slow, Some(sp)) => sp.m_rr * tddr + sp.h_rr * tdr - kvs,
+            (InverseDynamics::Slow, None) => unreachable!("the slow law forms the slow model"),
+            (InverseDynamics::Full, _) => {
                 let mut nu = [0.0; NV];
                 let mut nu_dot = [0.0; NV];
                 nu.copy_from_slice(&meas.zeta[3..]);
@@ -416,9 +424,9 @@ impl<
             d.tau_slow[i] = model_torque[i] + d.f_hat[i] - robust;
         }
         // Fast law, eq. 45 (errata): τ_f = −K L, L = [z − z̄; μ ż], z = q/μ².
-        if let Some(lqr) = s.lqr.as_ref().filter(|l| l.kind == LqrKind::Torque) {
+        if let (Some(lqr), Some(sp)) = (torque_lqr, &sp) {
             if self.gain.is_none() || self.tick.is_multiple_of(lqr.update_every) {
-                self.gain = Some(lqr_gain(&sp, lqr, self.gain.as_ref())?);
+                self.gain = Some(lqr_gain(sp, lqr, self.gain.as_ref())?);
             }
             let gain = self.gain.as_ref().expect("gain computed above");
             let mu2 = sp.mu * sp.mu;
@@ -522,9 +530,6 @@ fn sinusoidal_path(nr: usize) -> SinusoidalPath {
     path.offset.resize(nr, 0.0);
     path.amplitude.resize(nr, 0.0);
     path.phase.resize(nr, 0.0);
-    path.offset.truncate(nr);
-    path.amplitude.truncate(nr);
-    path.phase.truncate(nr);
     path
 }
 
