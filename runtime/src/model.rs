@@ -112,3 +112,18 @@ macro_rules! generated_model {
         }
     };
 }
+
+/// Registers generated crates: one [`generated_model!`](crate::generated_model) type per
+/// entry, the crates re-exported, and `NAMES` in the given order. Written by
+/// `cargo xtask regenerate` into the registry crate.
+#[macro_export]
+macro_rules! register_models {
+    ($($ty:ident => $krate:ident, $name:literal;)*) => {
+        $(
+            pub use $krate;
+            $crate::generated_model!($ty, $krate, $name);
+        )*
+        /// Names of the registered models, as accepted by `--model`.
+        pub const NAMES: &[&str] = &[$($name),*];
+    };
+}

@@ -3,6 +3,7 @@
 //! sampled closed loop.
 
 pub mod composite;
+pub mod path;
 pub mod payload_estimator;
 pub mod rbf_network;
 pub mod reference;
