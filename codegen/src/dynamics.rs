@@ -105,20 +105,18 @@ impl Dynamics {
         let link_modes: Vec<LinkModes> = model.links.iter().map(LinkModes::new).collect();
         let free = model.is_free_floating();
         let n_links = model.links.len();
-        let first_theta = if free { 2 } else { 0 };
-        let angle_indices: Vec<usize> =
-            (first_theta..first_theta + n_links + usize::from(free)).collect();
-        let theta = |i: usize| zeta[if free { 2 + i } else { i - 1 }];
-        let mut modal_index = first_theta + n_links + usize::from(free);
-        let modal_start: Vec<usize> = model
-            .links
-            .iter()
-            .map(|l| {
-                let start = modal_index;
-                modal_index += l.modes;
-                start
-            })
-            .collect();
+        // ζ = [x0, y0, θ0 (free-floating only), θ1 … θN, modes link by link]: `Layout`.
+        let layout = model.layout();
+        let angle_indices: Vec<usize> = layout.angle_indices().collect();
+        // θ0 is the base attitude, the last base coordinate; θ1 … θN are the joints.
+        let theta = |i: usize| {
+            zeta[if i == 0 {
+                layout.joint_start() - 1
+            } else {
+                layout.joint(i)
+            }]
+        };
+        let modal_start: Vec<usize> = (0..n_links).map(|i| layout.link_mode_start(i)).collect();
 
         // Frame f: 0 inertial, 1 base, 1 + i link i; its angle is the sum of these symbols.
         let mut frame_angles: Vec<Vec<ExprId>> =

@@ -162,15 +162,34 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
     let modal = modal_constants(dynamics);
     let params = parameter_constants(model);
     let free = model.is_free_floating();
+    let layout = model.layout();
+    assert_eq!(layout.dof(), dynamics.dof(), "ζ follows the model's layout");
+    let (links, modes, base) = (lit(layout.links()), lit(layout.modes()), lit(layout.base));
+    let modes_per_link = layout.modes_per_link.iter().map(|&m| lit(m));
     let tokens = quote! {
         #![doc = #module_doc]
         #![allow(clippy::approx_constant)]
 
         /// Number of generalized coordinates.
         pub const DOF: usize = #n;
+        /// Number of links.
+        pub const LINKS: usize = #links;
+        /// Number of joint angles θ1 … θN, one per link (θ0 of a free-floating base is a base coordinate).
+        pub const JOINTS: usize = LINKS;
+        /// Number of modal coordinates, all links together.
+        pub const MODES: usize = #modes;
+        /// Modal coordinates of each link, from the base outwards.
+        pub const MODES_PER_LINK: [usize; LINKS] = [#(#modes_per_link),*];
+        /// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
+        pub const BASE_COORDINATES: usize = #base;
+        /// Index in ζ of θ1: ζ is ordered base, joints, then modes, so the joints are `ζ[JOINT_START..MODE_START]`.
+        pub const JOINT_START: usize = BASE_COORDINATES;
+        /// Index in ζ of the first modal coordinate: the modes, link by link, are `ζ[MODE_START..DOF]`.
+        pub const MODE_START: usize = BASE_COORDINATES + JOINTS;
+        const _: () = assert!(MODE_START + MODES == DOF);
         /// Number of joint angles whose sine and cosine the functions take.
         pub const ANGLES: usize = #na;
-        /// Coordinate names in ζ order.
+        /// Coordinate names in ζ order: base, joints, then modes.
         pub const COORDINATES: [&str; DOF] = [#(#coordinate_names),*];
         /// Positions in ζ of the joint angles of [`Trig`].
         pub const ANGLE_INDICES: [usize; ANGLES] = [#(#angle_indices),*];

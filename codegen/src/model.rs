@@ -165,11 +165,8 @@ impl Model {
         let src = flexarm_input::Source { file, text };
         let raw: RawModel = src.parse()?;
         let err = |field: String, message: String| src.error(&field, message);
-        if !is_valid_name(name) {
-            return Err(err(
-                "<file name>".into(),
-                format!("model name {name:?} must be lowercase letters, digits and '_', starting with a letter"),
-            ));
+        if let Some(why) = name_error(name) {
+            return Err(err("<file name>".into(), why));
         }
         // Finite and bounded: beyond these bounds the derived constants (β⁴, ρl³, …)
         // overflow. `strict`: the lower bound itself is excluded.
@@ -332,33 +329,111 @@ impl Model {
         matches!(self.base.kind, BaseKind::FreeFloating { .. })
     }
 
-    /// Names of the generalized coordinates in MODEL.md's order.
+    /// Where each kind of coordinate sits in ζ.
+    pub fn layout(&self) -> Layout {
+        Layout {
+            base: if self.is_free_floating() { 3 } else { 0 },
+            modes_per_link: self.links.iter().map(|l| l.modes).collect(),
+        }
+    }
+
+    /// Names of the generalized coordinates in MODEL.md's order (see [`Layout`]).
     pub fn coordinate_names(&self) -> Vec<String> {
-        let mut names = Vec::new();
-        if self.is_free_floating() {
+        let layout = self.layout();
+        let mut names = Vec::with_capacity(layout.dof());
+        if layout.base > 0 {
             names.extend(["x0", "y0", "theta0"].map(String::from));
         }
-        for i in 1..=self.links.len() {
+        for i in 1..=layout.joints() {
             names.push(format!("theta{i}"));
         }
-        for (i, l) in self.links.iter().enumerate() {
-            for j in 1..=l.modes {
+        for (i, &modes) in layout.modes_per_link.iter().enumerate() {
+            for j in 1..=modes {
                 names.push(format!("q{}{}", i + 1, j));
             }
         }
+        debug_assert_eq!(names.len(), layout.dof());
         names
     }
 
     /// Number of generalized coordinates.
     pub fn dof(&self) -> usize {
-        self.coordinate_names().len()
+        self.layout().dof()
     }
 }
 
-fn is_valid_name(name: &str) -> bool {
+/// The order of ζ, the one place it is defined: the base coordinates (x0, y0, θ0 when
+/// free-floating, none when fixed), then one joint angle per link (θ1 … θN), then the modal
+/// coordinates link by link from the base outwards (q11 … q1n1, q21 …).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Layout {
+    /// Base coordinates at the start of ζ: 3 free-floating, 0 fixed.
+    pub base: usize,
+    /// Modal coordinates of each link, from the base outwards.
+    pub modes_per_link: Vec<usize>,
+}
+
+impl Layout {
+    /// Number of links.
+    pub fn links(&self) -> usize {
+        self.modes_per_link.len()
+    }
+
+    /// Number of joint angles θ1 … θN (one per link; θ0 is a base coordinate).
+    pub fn joints(&self) -> usize {
+        self.links()
+    }
+
+    /// Number of modal coordinates, all links together.
+    pub fn modes(&self) -> usize {
+        self.modes_per_link.iter().sum()
+    }
+
+    /// Index in ζ of θ1.
+    pub fn joint_start(&self) -> usize {
+        self.base
+    }
+
+    /// Index in ζ of the first modal coordinate.
+    pub fn mode_start(&self) -> usize {
+        self.base + self.joints()
+    }
+
+    /// Index in ζ of θi, i = 1 … N.
+    pub fn joint(&self, i: usize) -> usize {
+        assert!((1..=self.joints()).contains(&i), "joint θ{i} out of range");
+        self.joint_start() + i - 1
+    }
+
+    /// Index in ζ of the first mode of link `link` (0-based).
+    pub fn link_mode_start(&self, link: usize) -> usize {
+        self.mode_start() + self.modes_per_link[..link].iter().sum::<usize>()
+    }
+
+    /// Positions in ζ of the angles whose sines and cosines the dynamics take: θ0 (when
+    /// free-floating, just before θ1), θ1, …, θN.
+    pub fn angle_indices(&self) -> std::ops::Range<usize> {
+        let theta0 = usize::from(self.base > 0);
+        self.joint_start() - theta0..self.mode_start()
+    }
+
+    /// Number of generalized coordinates.
+    pub fn dof(&self) -> usize {
+        self.mode_start() + self.modes()
+    }
+}
+
+/// Why `name` (a model file's stem) cannot name a generated crate `flexarm-model-<name>`,
+/// or `None` when it can: lowercase ASCII letters, digits and '_', starting with a letter.
+pub fn name_error(name: &str) -> Option<String> {
     let mut chars = name.chars();
-    matches!(chars.next(), Some(c) if c.is_ascii_lowercase())
-        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+    let valid = matches!(chars.next(), Some(c) if c.is_ascii_lowercase())
+        && chars.all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+    (!valid).then(|| {
+        format!(
+            "model name {name:?} must be lowercase letters, digits and '_', starting with a letter"
+        )
+    })
 }
 
 /// Characters that would end or garble a `//!` line of the generated crate: control

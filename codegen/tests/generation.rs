@@ -52,3 +52,102 @@ fn paper_model_operation_counts_within_sympy_cse() {
         assert_eq!(count.trig, 3, "{name}: sin_cos of θ0, θ1, θ2 only");
     }
 }
+
+/// ζ is ordered base, joints, then modes (`Layout`), and the shape constants of the
+/// generated crate say so: checked on every model file and on a fixed-base chain.
+#[test]
+fn generated_shape_constants_follow_zeta_order() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../models");
+    let mut models: Vec<Model> = std::fs::read_dir(&dir)
+        .expect("models/")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .map(|p| Model::from_file(&p).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
+    let fixed = r#"
+[base]
+kind = "fixed"
+joint_offset = 0.5
+
+[[links]]
+length = 1.0
+density = 2.0
+boundary = "rigid"
+
+[[links]]
+length = 1.0
+density = 2.0
+flexural_rigidity = 30.0
+boundary = "clamped-free"
+modes = 2
+"#;
+    models.push(
+        Model::from_str(fixed, "fixed.toml", "fixed", Path::new("fixed.toml"))
+            .unwrap_or_else(|e| panic!("{e}")),
+    );
+    for model in &models {
+        let name = &model.name;
+        let layout = model.layout();
+        let names = model.coordinate_names();
+        let free = model.is_free_floating();
+        let base: &[&str] = if free { &["x0", "y0", "theta0"] } else { &[] };
+        assert_eq!(layout.base, base.len(), "{name}");
+        assert_eq!(&names[..layout.joint_start()], base, "{name}: base first");
+        for i in 1..=layout.joints() {
+            assert_eq!(
+                names[layout.joint(i)],
+                format!("theta{i}"),
+                "{name}: joints"
+            );
+        }
+        assert_eq!(
+            layout.mode_start(),
+            layout.base + model.links.len(),
+            "{name}"
+        );
+        for (link, &modes) in layout.modes_per_link.iter().enumerate() {
+            assert_eq!(modes, model.links[link].modes, "{name}");
+            for j in 0..modes {
+                assert_eq!(
+                    names[layout.link_mode_start(link) + j],
+                    format!("q{}{}", link + 1, j + 1),
+                    "{name}: modes link by link"
+                );
+            }
+        }
+        assert_eq!(layout.dof(), names.len(), "{name}: nothing after the modes");
+        let (dynamics, krate) = generate(model, "x.toml");
+        assert_eq!(
+            dynamics.angle_indices,
+            layout.angle_indices().collect::<Vec<_>>(),
+            "{name}: θ0 (free-floating) and the joints"
+        );
+        let modes_per_link: Vec<String> = layout
+            .modes_per_link
+            .iter()
+            .map(|m| m.to_string())
+            .collect();
+        for line in [
+            format!("pub const DOF: usize = {};", layout.dof()),
+            format!("pub const LINKS: usize = {};", model.links.len()),
+            "pub const JOINTS: usize = LINKS;".to_string(),
+            format!("pub const MODES: usize = {};", layout.modes()),
+            format!(
+                "pub const MODES_PER_LINK: [usize; LINKS] = [{}];",
+                modes_per_link.join(", ")
+            ),
+            format!(
+                "pub const BASE_COORDINATES: usize = {};",
+                if free { 3 } else { 0 }
+            ),
+            "pub const JOINT_START: usize = BASE_COORDINATES;".to_string(),
+            "pub const MODE_START: usize = BASE_COORDINATES + JOINTS;".to_string(),
+            "const _: () = assert!(MODE_START + MODES == DOF);".to_string(),
+        ] {
+            assert!(
+                krate.dynamics_rs.lines().any(|l| l == line),
+                "{name}: no line {line:?}"
+            );
+        }
+    }
+}

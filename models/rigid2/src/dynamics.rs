@@ -4,10 +4,33 @@
 /// Number of generalized coordinates.
 pub const DOF: usize = 5;
 
+/// Number of links.
+pub const LINKS: usize = 2;
+
+/// Number of joint angles θ1 … θN, one per link (θ0 of a free-floating base is a base coordinate).
+pub const JOINTS: usize = LINKS;
+
+/// Number of modal coordinates, all links together.
+pub const MODES: usize = 0;
+
+/// Modal coordinates of each link, from the base outwards.
+pub const MODES_PER_LINK: [usize; LINKS] = [0, 0];
+
+/// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
+pub const BASE_COORDINATES: usize = 3;
+
+/// Index in ζ of θ1: ζ is ordered base, joints, then modes, so the joints are `ζ[JOINT_START..MODE_START]`.
+pub const JOINT_START: usize = BASE_COORDINATES;
+
+/// Index in ζ of the first modal coordinate: the modes, link by link, are `ζ[MODE_START..DOF]`.
+pub const MODE_START: usize = BASE_COORDINATES + JOINTS;
+
+const _: () = assert!(MODE_START + MODES == DOF);
+
 /// Number of joint angles whose sine and cosine the functions take.
 pub const ANGLES: usize = 3;
 
-/// Coordinate names in ζ order.
+/// Coordinate names in ζ order: base, joints, then modes.
 pub const COORDINATES: [&str; DOF] = ["x0", "y0", "theta0", "theta1", "theta2"];
 
 /// Positions in ζ of the joint angles of [`Trig`].
