@@ -2,7 +2,8 @@
 //!
 //! [`model`] reads the file, [`dynamics`] derives the matrices on the hash-consed
 //! [`expr`] store, [`cse`] lowers them to shared binary operations and [`emit`] writes
-//! the crate; [`listing`] renders the expressions for snapshot review.
+//! the crate; [`listing`] renders the expressions for snapshot review; [`registry`] names
+//! the checked-in models and writes the registry crate that lists them.
 
 pub mod cse;
 pub mod dynamics;
@@ -12,6 +13,7 @@ pub mod listing;
 pub mod model;
 pub mod modes;
 pub mod quadrature;
+pub mod registry;
 
 pub use dynamics::Dynamics;
 pub use emit::GeneratedCrate;

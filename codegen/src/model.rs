@@ -140,7 +140,12 @@ struct RawLink {
 impl Model {
     /// Reads and validates a model file.
     pub fn from_file(path: &Path) -> Result<Model, ModelError> {
-        let file = path.display().to_string();
+        Model::read(path, &path.display().to_string())
+    }
+
+    /// Reads and validates a model file, naming it `file` in errors.
+    pub fn read(path: &Path, file: &str) -> Result<Model, ModelError> {
+        let file = file.to_string();
         let text = std::fs::read_to_string(path).map_err(|e| ModelError {
             file: file.clone(),
             line: None,

@@ -2,6 +2,11 @@
 //! `cargo xtask bench-compile`.
 //!
 //! Exit codes: 0 success, 1 stale generated files (with `--check`), 2 bad input.
+//!
+//! Without `--model`, `regenerate` writes `models/<name>/` for every `models/<name>.toml` and
+//! the registry crate's `runtime/registry/Cargo.toml` and `src/generated.rs` (the workspace
+//! root is this crate's parent, or `XTASK_WORKSPACE_ROOT`); `--model PATH --out DIR` writes one
+//! crate and leaves the registry alone. The generation itself is the `xtask` library.
 
 /// `println!` that ignores a closed stdout (`cargo xtask regenerate | head`): the report is
 /// for people, the generated files are what counts, and `println!` would panic.
@@ -33,7 +38,7 @@ fn main() -> ExitCode {
             Err(message) => bad(message),
         },
         Some("bench-compile") => match args.get(1) {
-            None => bench_compile::run(&regenerate::workspace_root()),
+            None => bench_compile::run(&xtask::workspace_root()),
             Some(extra) => bad(format!("bench-compile takes no arguments, got {extra:?}")),
         },
         Some(other) => bad(format!(

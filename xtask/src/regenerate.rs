@@ -1,9 +1,8 @@
 //! `regenerate`: model files → generated crates, or a check that the checked-in ones are fresh.
 
-use flexarm_codegen::{generate, Model};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use std::time::Instant;
+use xtask::{printable, workspace_root};
 
 /// Parsed command line of `regenerate`.
 pub struct Options {
@@ -52,14 +51,6 @@ impl Options {
     }
 }
 
-/// Workspace root (the parent of this crate's directory).
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("xtask lives in the workspace")
-        .to_path_buf()
-}
-
 /// Why `dir` cannot hold a generated crate without even trying: it, or the nearest of its
 /// ancestors that exists, is not a directory.
 fn unusable_out_dir(dir: &Path) -> Option<String> {
@@ -73,82 +64,37 @@ fn unusable_out_dir(dir: &Path) -> Option<String> {
     }
 }
 
-/// `s` with control characters and bidirectional overrides escaped, for the model path
-/// written into the generated files' header comments.
-fn printable(s: &str) -> String {
-    s.chars()
-        .map(|c| {
-            if c.is_control() || matches!(c, '\u{2028}' | '\u{2029}' | '\u{202A}'..='\u{202E}' | '\u{2066}'..='\u{2069}') {
-                c.escape_unicode().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
-}
-
-/// Runs the task.
+/// Runs the task: generates in memory ([`xtask::single`] or [`xtask::workspace`]), reports,
+/// then writes the files or, with `--check`, names the stale ones.
 pub fn run(opts: &Options) -> ExitCode {
-    if let Some((_, out)) = &opts.single {
-        if let Some(why) = unusable_out_dir(out) {
-            eprintln!(
-                "error: --out {}: {why}; give a directory for the generated crate (created if missing)",
-                printable(&out.display().to_string())
-            );
-            return ExitCode::from(2);
-        }
-    }
-    let jobs: Vec<(PathBuf, String, PathBuf)> = match &opts.single {
-        Some((model, out)) => vec![(
-            model.clone(),
-            printable(&model.display().to_string()),
-            out.clone(),
-        )],
-        None => {
-            let root = workspace_root();
-            let models = root.join("models");
-            let mut files: Vec<PathBuf> = match std::fs::read_dir(&models) {
-                Ok(rd) => rd
-                    .filter_map(|e| e.ok().map(|e| e.path()))
-                    .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-                    .collect(),
-                Err(e) => {
-                    eprintln!("error: cannot list {}: {e}", models.display());
-                    return ExitCode::from(2);
-                }
-            };
-            files.sort();
-            files
-                .into_iter()
-                .map(|f| {
-                    let stem = f
-                        .file_stem()
-                        .and_then(|s| s.to_str())
-                        .unwrap_or_default()
-                        .to_string();
-                    (f.clone(), format!("models/{stem}.toml"), models.join(&stem))
-                })
-                .collect()
-        }
-    };
-    let mut stale = Vec::new();
-    for (path, source, out) in &jobs {
-        let model = match Model::from_file(path) {
-            Ok(m) => m,
-            Err(e) => {
-                eprintln!("error: {e}");
+    let generation = match &opts.single {
+        Some((model, out)) => {
+            if let Some(why) = unusable_out_dir(out) {
+                eprintln!(
+                    "error: --out {}: {why}; give a directory for the generated crate (created if missing)",
+                    printable(&out.display().to_string())
+                );
                 return ExitCode::from(2);
             }
-        };
-        let start = Instant::now();
-        let (_, krate) = generate(&model, source);
-        let elapsed = start.elapsed();
+            xtask::single(model, out)
+        }
+        None => xtask::workspace(&workspace_root()),
+    };
+    let generation = match generation {
+        Ok(g) => g,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    for m in &generation.models {
         say!(
-            "{source}: {} coordinates, generated in {:.1} ms",
-            model.dof(),
-            elapsed.as_secs_f64() * 1e3
+            "{}: {} coordinates, generated in {:.1} ms",
+            m.source,
+            m.dof,
+            m.elapsed.as_secs_f64() * 1e3
         );
-        for (name, c) in &krate.counts {
+        for (name, c) in &m.counts {
             say!(
                 "  {name:>2}: {:>4} adds, {:>4} muls, {:>2} trig ({} ops after CSE)",
                 c.adds,
@@ -157,45 +103,28 @@ pub fn run(opts: &Options) -> ExitCode {
                 c.total()
             );
         }
-        for (file, contents) in [
-            (out.join("Cargo.toml"), &krate.cargo_toml),
-            (out.join("src/lib.rs"), &krate.lib_rs),
-            (out.join("src/dynamics.rs"), &krate.dynamics_rs),
-        ] {
-            match ensure_file_contents(&file, contents, opts.check) {
-                Ok(true) => {}
-                Ok(false) => stale.push(file),
-                Err(e) => {
-                    eprintln!("error: cannot write {}: {e}", file.display());
-                    return ExitCode::from(2);
-                }
+    }
+    if opts.check {
+        let stale = generation.stale();
+        if !stale.is_empty() {
+            for line in stale.lines() {
+                eprintln!("{line}");
             }
+            eprintln!("generated code differs from the model files; run `cargo xtask regenerate` and review with `cargo insta review`");
+            return ExitCode::from(1);
+        }
+        return ExitCode::SUCCESS;
+    }
+    match generation.write() {
+        Ok(left) => {
+            for dir in left {
+                eprintln!("warning: {dir} holds files regenerate did not write; remove it by hand (a workspace member without Cargo.toml breaks the build)");
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
         }
     }
-    if !stale.is_empty() {
-        for f in &stale {
-            eprintln!("stale: {}", f.display());
-        }
-        eprintln!("generated code differs from the model files; run `cargo xtask regenerate` and review with `cargo insta review`");
-        return ExitCode::from(1);
-    }
-    ExitCode::SUCCESS
-}
-
-/// Writes `contents` unless the file already holds it; in check mode only compares.
-/// Returns whether the file is (now) up to date.
-fn ensure_file_contents(path: &Path, contents: &str, check: bool) -> std::io::Result<bool> {
-    if std::fs::read_to_string(path).is_ok_and(|old| old == contents) {
-        return Ok(true);
-    }
-    if check {
-        return Ok(false);
-    }
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir)?;
-    }
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, contents)?;
-    std::fs::rename(&tmp, path)?;
-    Ok(true)
 }

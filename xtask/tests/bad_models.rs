@@ -33,6 +33,16 @@ fn xtask_in(dir: &Path, args: &[&str]) -> Output {
         .expect("run xtask")
 }
 
+/// Runs `xtask args` in `dir`, in all-models mode on the workspace root `dir`.
+fn xtask_at_root(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .current_dir(dir)
+        .env(xtask::ROOT_ENV, dir)
+        .args(args)
+        .output()
+        .expect("run xtask")
+}
+
 /// Files and directories under `dir`, recursively, with the contents of files.
 fn tree(dir: &Path) -> Vec<(String, Vec<u8>)> {
     let mut out = Vec::new();
@@ -105,6 +115,22 @@ fn model_row(row: &str, text: &str, needles: &[&str]) {
         2,
         &all,
     );
+}
+
+/// `regenerate` (all models) on a workspace root holding `files` (path, contents) beside a
+/// valid `models/arm.toml`: exit code 2, the message holds the needles, nothing is written.
+fn workspace_row(row: &str, files: &[(&str, &str)], needles: &[&str]) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::create_dir_all(dir.path().join("models")).expect("mkdir");
+    std::fs::write(dir.path().join("models/arm.toml"), GOOD).expect("write model");
+    for (path, contents) in files {
+        let path = dir.path().join(path);
+        std::fs::create_dir_all(path.parent().expect("parent")).expect("mkdir");
+        std::fs::write(path, contents).expect("write");
+    }
+    let before = tree(dir.path());
+    let o = xtask_at_root(dir.path(), &["regenerate"]);
+    assert_row(row, &o, 2, needles, dir.path(), &before);
 }
 
 fn with(from: &str, to: &str) -> String {
@@ -549,6 +575,179 @@ fn multi_line_description() {
     );
 }
 
+// ---------------------------------------------------------------- model file names (all models)
+
+#[test]
+fn registry_bad_file_name() {
+    workspace_row(
+        "registry_bad_file_name",
+        &[("models/My-Arm.toml", GOOD)],
+        &[
+            "error: models/My-Arm.toml: <file name>",
+            "\"My-Arm\"",
+            "lowercase letters, digits and '_'",
+        ],
+    );
+}
+
+#[test]
+fn registry_reserved_name() {
+    workspace_row(
+        "registry_reserved_name",
+        &[("models/registry.toml", GOOD)],
+        &[
+            "error: models/registry.toml: <file name>",
+            "\"registry\" is reserved",
+            "rename the file",
+        ],
+    );
+}
+
+#[test]
+fn registry_type_name_keyword() {
+    workspace_row(
+        "registry_type_name_keyword",
+        &[("models/self.toml", GOOD)],
+        &[
+            "error: models/self.toml: <file name>",
+            "type name Self, a Rust keyword",
+        ],
+    );
+}
+
+#[test]
+fn registry_type_name_in_prelude() {
+    workspace_row(
+        "registry_type_name_in_prelude",
+        &[("models/option.toml", GOOD)],
+        &[
+            "error: models/option.toml: <file name>",
+            "type name Option, a name of Rust's prelude",
+        ],
+    );
+}
+
+#[test]
+fn registry_type_name_taken_by_lib_rs() {
+    workspace_row(
+        "registry_type_name_taken_by_lib_rs",
+        &[
+            ("models/scenario.toml", GOOD),
+            (
+                "runtime/registry/src/lib.rs",
+                "mod generated;\npub use generated::*;\nuse flexarm::scenario::Scenario;\n",
+            ),
+        ],
+        &[
+            "error: models/scenario.toml: <file name>",
+            "type name Scenario, already used by runtime/registry/src/lib.rs",
+        ],
+    );
+}
+
+#[test]
+fn registry_type_names_collide() {
+    workspace_row(
+        "registry_type_names_collide",
+        &[("models/my_arm.toml", GOOD), ("models/my__arm.toml", GOOD)],
+        &[
+            "error: models/my_arm.toml: <file name>",
+            "type name MyArm, also the type name of models/my__arm.toml",
+        ],
+    );
+}
+
+/// All-models mode on a workspace of its own: both models' crates and the registry are
+/// written, `--check` then passes, a stale registry file is named (exit 1), and the crate of
+/// a removed model file is stale and then removed.
+#[test]
+fn all_models_write_the_registry() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let root = dir.path();
+    std::fs::create_dir_all(root.join("models")).expect("mkdir");
+    for name in ["arm", "b_arm"] {
+        std::fs::write(root.join(format!("models/{name}.toml")), GOOD).expect("write model");
+    }
+    let run = |args: &[&str]| {
+        let o = xtask_at_root(root, args);
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    assert_eq!(run(&["regenerate"]), (Some(0), String::new()));
+    for file in ["Cargo.toml", "src/lib.rs", "src/dynamics.rs"] {
+        assert!(root.join("models/arm").join(file).is_file(), "{file}");
+        assert!(root.join("models/b_arm").join(file).is_file(), "{file}");
+    }
+    let manifest =
+        std::fs::read_to_string(root.join("runtime/registry/Cargo.toml")).expect("registry");
+    assert!(manifest.ends_with(
+        "flexarm = { path = \"..\" }\n\
+         flexarm-model-arm = { path = \"../../models/arm\" }\n\
+         flexarm-model-b_arm = { path = \"../../models/b_arm\" }\n"
+    ));
+    let generated =
+        std::fs::read_to_string(root.join("runtime/registry/src/generated.rs")).expect("registry");
+    assert!(generated.contains(
+        "    Arm => flexarm_model_arm, \"arm\";\n    BArm => flexarm_model_b_arm, \"b_arm\";\n"
+    ));
+    assert_eq!(run(&["regenerate", "--check"]), (Some(0), String::new()));
+
+    std::fs::write(root.join("runtime/registry/src/generated.rs"), "edited").expect("edit");
+    let (code, stderr) = run(&["regenerate", "--check"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(
+        stderr.starts_with("stale: runtime/registry/src/generated.rs\n")
+            && stderr.lines().count() == 2,
+        "{stderr}"
+    );
+
+    std::fs::remove_file(root.join("models/b_arm.toml")).expect("remove model");
+    let (code, stderr) = run(&["regenerate", "--check"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    for stale in [
+        "stale: runtime/registry/Cargo.toml",
+        "stale: runtime/registry/src/generated.rs",
+        "stale: models/b_arm/ (its model file is gone",
+    ] {
+        assert!(stderr.contains(stale), "{stale}: {stderr}");
+    }
+    assert_eq!(run(&["regenerate"]), (Some(0), String::new()));
+    assert!(
+        !root.join("models/b_arm").exists(),
+        "the orphaned crate is removed"
+    );
+    assert!(
+        !std::fs::read_to_string(root.join("runtime/registry/Cargo.toml"))
+            .expect("registry")
+            .contains("b_arm")
+    );
+    assert_eq!(run(&["regenerate", "--check"]), (Some(0), String::new()));
+}
+
+/// `--model PATH --out DIR` writes one crate and leaves the registry and models/ alone.
+#[test]
+fn single_model_leaves_the_registry_alone() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let root = dir.path();
+    std::fs::create_dir_all(root.join("models")).expect("mkdir");
+    std::fs::write(root.join("models/arm.toml"), GOOD).expect("write model");
+    std::fs::write(root.join("other.toml"), GOOD).expect("write model");
+    let before = tree(root);
+    let o = xtask_at_root(
+        root,
+        &["regenerate", "--model", "other.toml", "--out", "out"],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let after: Vec<_> = tree(root)
+        .into_iter()
+        .filter(|(p, _)| !p.contains("/out"))
+        .collect();
+    assert!(after == before, "only out/ is written");
+    assert!(root.join("out/src/dynamics.rs").is_file());
+}
+
 // ---------------------------------------------------------------- xtask arguments
 
 #[test]
@@ -736,6 +935,8 @@ fn every_test_has_its_row_in_the_table() {
         "extreme_allowed_values_generate",
         "unwritable_stdout_still_generates",
         "check_names_stale_files",
+        "all_models_write_the_registry",
+        "single_model_leaves_the_registry_alone",
     ];
     for name in tests_in(include_str!("bad_models.rs")) {
         if not_rows.contains(&name.as_str()) {
