@@ -4,6 +4,9 @@ use crate::dynamics::Dynamics;
 use crate::expr::{fmt_num, ExprId};
 use std::fmt::Write as _;
 
+/// Names of the listing's sections, in order (see [`sections`]).
+pub const SECTIONS: [&str; 5] = ["constants", "M0", "Cm", "H0", "CH"];
+
 /// The listing in sections: `constants` (coordinates, stiffness, modal constants), then every
 /// nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`, one per line.
 pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
@@ -30,13 +33,9 @@ pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
             );
         }
     }
-    let mut out = vec![("constants", constants)];
-    for (title, mat, symmetric) in [
-        ("M0", &d.m0, true),
-        ("Cm", &d.cm, true),
-        ("H0", &d.h0, false),
-        ("CH", &d.ch, false),
-    ] {
+    let mut out = vec![(SECTIONS[0], constants)];
+    let matrices = [(&d.m0, true), (&d.cm, true), (&d.h0, false), (&d.ch, false)];
+    for (&title, (mat, symmetric)) in SECTIONS[1..].iter().zip(matrices) {
         out.push((title, entries(d, title, mat, symmetric)));
     }
     out
