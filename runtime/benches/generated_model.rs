@@ -1,7 +1,7 @@
 //! Cost of one evaluation of the generated paper model: (M0, Cm) and (H0, CH).
 
 use divan::black_box;
-use flexarm::models::flexarm_model_shen2023 as paper;
+use flexarm_registry::flexarm_model_shen2023 as paper;
 
 fn main() {
     divan::main();

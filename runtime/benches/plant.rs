@@ -2,10 +2,19 @@
 //! of the open-loop paper scenario (10 s, RK4 at 5 kHz).
 
 use divan::black_box;
-use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
-use flexarm::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::model::{AnyModel, ControllerOf};
 use flexarm::scenario::Scenario;
+use flexarm::sim::engine::{Control, RunConfig};
+use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use std::path::Path;
+
+/// The scenario as a run configuration on the paper model.
+fn config(scenario: &Scenario) -> RunConfig {
+    scenario
+        .run_config(&Shen2023.shape(), Shen2023.coordinates())
+        .unwrap_or_else(|e| panic!("{e}"))
+}
 
 fn main() {
     divan::main();
@@ -36,9 +45,10 @@ fn right_hand_side(b: divan::Bencher) {
 #[divan::bench(sample_count = 5)]
 fn open_loop_paper_10s(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/open-loop/sinusoid.toml");
-    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let config = config(&Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}")));
     b.bench(|| {
-        flexarm::simulate::run::<Shen2023, { paper::DOF }>(&scenario, &mut |_, _| {})
+        Shen2023
+            .run(&config, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations
@@ -49,33 +59,32 @@ fn open_loop_paper_10s(b: divan::Bencher) {
 #[divan::bench(sample_count = 200, sample_size = 1000)]
 fn cholesky_factor_solve(b: divan::Bencher) {
     let mut ws = PlantWorkspace::<{ paper::DOF }>::default();
-    let m = flexarm::plant::mass_matrix::<Shen2023, { paper::DOF }>(&ZETA, 6.0, &mut ws);
+    let m = flexarm::dynamics::plant::mass_matrix::<Shen2023, { paper::DOF }>(&ZETA, 6.0, &mut ws);
     let a: [[f64; paper::DOF]; paper::DOF] = m.data.0;
     b.bench_local(|| {
         let mut l = black_box(a);
         let mut x = black_box(ZETA_DOT);
-        flexarm::cholesky::factor(&mut l).expect("positive definite");
-        flexarm::cholesky::solve(&l, &mut x);
+        flexarm::numerics::cholesky::factor(&mut l).expect("positive definite");
+        flexarm::numerics::cholesky::solve(&l, &mut x);
         x
     });
 }
 
 /// One step of the paper's composite controller (TDs, WRLSM, joint-space model, network, LQR
 /// with a warm-started Riccati re-solve every 25th step as in the paper scenarios), and of the
-/// improved profile's (full-model inverse dynamics, momentum estimator, modal-reference LQR
-/// re-solved every 10th step).
+/// improved profile's (full-model inverse dynamics, momentum estimator, LQR re-solved every
+/// 50th step).
 #[divan::bench(sample_count = 100, sample_size = 200, args = ["paper", "improved"])]
 fn controller_step(b: divan::Bencher, profile: &str) {
-    use flexarm::control::composite::{CompositeController, Measurement};
+    use flexarm::control::composite::Measurement;
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(format!("../scenarios/{profile}/w-ann-dm5.toml"));
     let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
     let period = 1.0 / scenario.control_rate;
-    let settings = scenario
-        .controller_settings::<2>(4)
-        .expect("valid")
-        .expect("closed loop");
-    let mut c = CompositeController::<Shen2023, 9, 6, 2, 4, 8, 12>::new(settings, &[0.0; 9])
+    let Control::Composite(settings) = config(&scenario).control else {
+        panic!("closed loop");
+    };
+    let mut c = ControllerOf::<Shen2023>::new(*settings, &[0.0; paper::DOF])
         .unwrap_or_else(|e| panic!("{e}"));
     let mut t = 0.0;
     b.bench_local(|| {
@@ -95,9 +104,10 @@ fn controller_step(b: divan::Bencher, profile: &str) {
 #[divan::bench(sample_count = 5)]
 fn closed_loop_paper_10s(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
-    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let config = config(&Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}")));
     b.bench(|| {
-        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
+        Shen2023
+            .run(&config, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations
@@ -108,9 +118,10 @@ fn closed_loop_paper_10s(b: divan::Bencher) {
 #[divan::bench(sample_count = 5)]
 fn closed_loop_improved_10s(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/improved/w-ann-dm5.toml");
-    let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let config = config(&Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}")));
     b.bench(|| {
-        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
+        Shen2023
+            .run(&config, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations
@@ -125,9 +136,11 @@ fn closed_loop_paper_10s_at_5khz(b: divan::Bencher) {
     scenario.control_rate = 5000.0;
     scenario.samples = 50_000;
     scenario.output_every = 50;
-    scenario.method = flexarm::integrator::Method::Rk4 { substeps: 1 };
+    scenario.method = flexarm::numerics::integrator::Method::Rk4 { substeps: 1 };
+    let config = config(&scenario);
     b.bench(|| {
-        flexarm::closed_loop::run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&scenario, &mut |_, _| {})
+        Shen2023
+            .run(&config, &mut |_, _| {})
             .expect("runs")
             .summary
             .evaluations

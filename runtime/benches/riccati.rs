@@ -3,9 +3,10 @@
 //! cold (SDA) and warm (Newton from the solution at θ + [δ, δ], as in gain scheduling).
 
 use divan::black_box;
-use flexarm::joint_space::{JointSpaceModel, JointSpaceWorkspace};
-use flexarm::models::Shen2023;
-use flexarm::riccati::{solve_care, solve_care_warm};
+use flexarm::dynamics::joint_space::JointSpaceWorkspace;
+use flexarm::model::JointSpaceOf;
+use flexarm::numerics::riccati::{solve_care, solve_care_warm};
+use flexarm_registry::Shen2023;
 use nalgebra::{Matrix2, SMatrix, Vector2};
 
 fn main() {
@@ -20,7 +21,7 @@ type Problem = (
 );
 
 fn problem(theta: [f64; 2]) -> Problem {
-    let model = JointSpaceModel::<Shen2023, 9, 6, 2, 4>::new(6.0);
+    let model = JointSpaceOf::<Shen2023>::new(6.0);
     let sp = model
         .singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &[0.0, 0.0])
         .expect("mass matrix positive definite");

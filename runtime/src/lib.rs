@@ -1,20 +1,13 @@
-//! flexarm's runtime: links generated model crates to evaluation, simulation and control.
+//! flexarm's runtime library: links generated model crates to the plant, the paper's
+//! controllers and the simulation engine. The CLI (`flexarm`), the reproduction and its plots
+//! live in `runtime/cli`, so this library carries no clap, plotters or fonts.
 
-pub mod cholesky;
-pub mod closed_loop;
 pub mod control;
-pub mod eval;
-pub mod input_file;
-pub mod integrator;
-pub mod joint_space;
+pub mod dynamics;
 pub mod model;
-pub mod models;
-pub mod plant;
-pub mod plots;
-pub mod reproduce;
-pub mod riccati;
+pub mod numerics;
 pub mod scenario;
-pub mod simulate;
-pub mod tracking_differentiator;
+pub mod sim;
 
+pub use flexarm_input as input;
 pub use model::GeneratedModel;

@@ -8,7 +8,7 @@
 //! name errors begin with, and the loader. Runs are deterministic (fixed ChaCha seed, no
 //! persistence), so CI is reproducible.
 
-use flexarm::input_file::InputError;
+use flexarm::input::InputError;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 use std::cell::RefCell;

@@ -2,11 +2,11 @@
 //! exact Euler–Bernoulli frequencies ω = β²√(EI/ρ) of the isolated beam. β comes from an
 //! independent root search here, not from the generator.
 
-use flexarm::models::{
-    flexarm_model_chain3 as chain3, flexarm_model_shen2023 as shen2023, Chain3, Shen2023,
-};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{Boundary, Model};
+use flexarm_registry::{
+    flexarm_model_chain3 as chain3, flexarm_model_shen2023 as shen2023, Chain3, Shen2023,
+};
 use flexarm_tests::{mass_matrix, model_file, random_state, rng};
 use nalgebra::DMatrix;
 

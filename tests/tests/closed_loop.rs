@@ -2,10 +2,9 @@
 //! 10 s stable at both payloads (bounded torques, momenta below 1e-6), deterministically;
 //! every variant of the architecture runs; the controller's columns are in the trajectory.
 
-use flexarm::closed_loop::run_closed;
-use flexarm::models::Shen2023;
 use flexarm::scenario::Scenario;
-use flexarm::simulate::Outcome;
+use flexarm::sim::engine::Outcome;
+use flexarm_registry::run_scenario;
 use flexarm_tests::workspace_root;
 
 fn scenario(rel: &str) -> Scenario {
@@ -13,21 +12,21 @@ fn scenario(rel: &str) -> Scenario {
 }
 
 fn run(sc: &Scenario) -> Outcome {
-    run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(sc, &mut |_, _| {})
-        .unwrap_or_else(|e| panic!("{}: {e}", sc.file))
+    run_scenario(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{}: {e}", sc.file))
 }
 
 /// Largest |dτ/dt| over the second half, in N·m/s, from rows at the control rate.
 fn torque_rate(o: &Outcome, rate: f64) -> f64 {
-    let rows: Vec<Vec<f64>> = o
-        .csv
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
-        .collect();
-    let half = rows.len() / 2;
-    rows[half..].windows(2).fold(0.0, |m, w| {
-        m.max((w[1][19] - w[0][19]).abs().max((w[1][20] - w[0][20]).abs()) * rate)
+    let column = |name| -> Vec<f64> { o.trajectory.column(name).expect("torque column").collect() };
+    let (tau1, tau2) = (column("tau1"), column("tau2"));
+    let half = tau1.len() / 2;
+    (half + 1..tau1.len()).fold(0.0, |m, i| {
+        m.max(
+            (tau1[i] - tau1[i - 1])
+                .abs()
+                .max((tau2[i] - tau2[i - 1]).abs())
+                * rate,
+        )
     })
 }
 
@@ -39,7 +38,7 @@ fn paper_scenarios_are_stable_for_10_s_at_both_payloads() {
         let o = run(&sc);
         let s = &o.summary;
         assert!(
-            s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
+            s.max_abs_momentum().expect("free-floating") < 1e-6,
             "{name}: {s:?}"
         );
         assert!(
@@ -77,7 +76,7 @@ fn closed_loop_runs_are_deterministic() {
     sc.samples = 2500;
     sc.duration = 1.0;
     let (a, b) = (run(&sc), run(&sc));
-    assert_eq!(a.csv, b.csv);
+    assert_eq!(a.trajectory.to_csv(), b.trajectory.to_csv());
 }
 
 #[test]
@@ -86,12 +85,12 @@ fn trajectory_has_the_controller_columns() {
     sc.samples = 250;
     sc.duration = 0.1;
     let o = run(&sc);
-    let header = o.csv.lines().next().expect("header");
+    let csv = o.trajectory.to_csv();
+    let header = csv.lines().next().expect("header");
     assert!(header.ends_with(
         ",l0,theta1_d,theta2_d,theta1_r,theta2_r,e1,e2,s1,s2,m_hat,f_hat1,f_hat2,f1,f2,tau_slow1,tau_slow2,tau_fast1,tau_fast2"
     ));
-    let first: Vec<f64> = o
-        .csv
+    let first: Vec<f64> = csv
         .lines()
         .nth(1)
         .expect("row")
@@ -102,7 +101,7 @@ fn trajectory_has_the_controller_columns() {
     assert_eq!(first[col("theta1_d")], 1.0);
     assert_eq!(first[col("e1")], -1.0);
     assert_eq!(first[col("m_hat")], 1.0);
-    for line in o.csv.lines().skip(1) {
+    for line in csv.lines().skip(1) {
         let v: Vec<f64> = line
             .split(',')
             .map(|x| x.parse().expect("number"))
@@ -167,16 +166,9 @@ fn variants_run() {
         let sc =
             Scenario::from_str(&text, &format!("{name}.toml")).unwrap_or_else(|e| panic!("{e}"));
         let o = run(&sc);
-        let last: Vec<f64> = o
-            .csv
-            .lines()
-            .last()
-            .expect("row")
-            .split(',')
-            .map(|v| v.parse().expect("number"))
-            .collect();
-        let header: Vec<&str> = o.csv.lines().next().expect("header").split(',').collect();
-        let at = |n: &str| last[header.iter().position(|h| *h == n).expect("column")];
+        let tr = &o.trajectory;
+        let last = tr.row(tr.rows() - 1);
+        let at = |n: &str| last[tr.columns().iter().position(|h| h == n).expect("column")];
         if matches!(name, "ann" | "computed-torque") {
             assert_eq!(at("m_hat"), 1.0, "{name}");
         }

@@ -6,10 +6,10 @@
 use flexarm::control::payload_estimator::{
     regression_rows, EstimatorSettings, PayloadEstimator, Regression, RegressionBuffers,
 };
-use flexarm::integrator::{Integrator, Method, State};
-use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
-use flexarm::plant::{Disturbance, Plant, PlantWorkspace};
-use flexarm::tracking_differentiator::TdParamSet;
+use flexarm::control::tracking_differentiator::TdParamSet;
+use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::numerics::integrator::{Integrator, Method, State};
+use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 
 const N: usize = paper::DOF;
 const RATE: f64 = 1000.0;
@@ -120,13 +120,17 @@ fn momentum_estimator_with_td_rates_is_within_two_percent() {
     // distorts the 37–79 rad/s modal rates and biases m̂ by 9 % (measured: 5.44 kg); at
     // h0 = 0.02 the bias is 3.2 %, at 0.01 s 1.0 %, at 0.005 s 0.3 %.
     let paper = TdParamSet::<2>::paper().signals()[0].stage1;
-    let p = flexarm::tracking_differentiator::TdParams::new(paper.r(), 0.01).expect("params");
-    let params = flexarm::tracking_differentiator::CascadeParams {
+    let p =
+        flexarm::control::tracking_differentiator::TdParams::new(paper.r(), 0.01).expect("params");
+    let params = flexarm::control::tracking_differentiator::CascadeParams {
         stage1: p,
         stage2: p,
     };
     let mut tds: Vec<_> = (0..N)
-        .map(|_| flexarm::tracking_differentiator::CascadedTd::new(params, 1.0 / RATE).expect("TD"))
+        .map(|_| {
+            flexarm::control::tracking_differentiator::CascadedTd::new(params, 1.0 / RATE)
+                .expect("TD")
+        })
         .collect();
     let rates: Vec<[f64; N]> = data
         .iter()

@@ -11,10 +11,8 @@
 //! Keys, table headers and strings come from the shipped scenarios themselves, plus near
 //! misses.
 
-use flexarm::input_file::InputError;
-use flexarm::model::GeneratedModel;
+use flexarm::input::InputError;
 use flexarm::scenario::Scenario;
-use flexarm::with_model;
 use flexarm_tests::toml_mutation::{
     apply_all, arbitrary_text, check, check_single_edits, fuzz, read_sorted, Outcomes, Vocabulary,
 };
@@ -44,6 +42,8 @@ const EXTRA_HEADERS: &[&str] = &[
     "[input.extra]",
     "[controller.td.more]",
     "[controller.startup]",
+    "[path]",
+    "[[path.points]]",
     "[initial]",
     "[input]",
     "[",
@@ -72,6 +72,10 @@ const EXTRA_STRINGS: &[&str] = &[
     "eq8",
     "blend",
     "shaped",
+    "points",
+    "csv",
+    "quintic",
+    "minimum-jerk",
     "shen2023",
     "chain3",
     "chain4",
@@ -118,20 +122,8 @@ fn vocabulary() -> Vocabulary {
 /// controller settings, as `flexarm simulate` does before running.
 fn load(text: &str) -> Result<(), InputError> {
     let sc = Scenario::from_str(text, FILE)?;
-    let checked = with_model!(sc.model.as_str(), |M, N| {
-        let modes = M::STIFFNESS.iter().filter(|&&k| k > 0.0).count();
-        let joints = M::COORDINATES
-            .iter()
-            .filter(|c| c.starts_with("theta") && **c != "theta0")
-            .count();
-        sc.check_model(N, joints, modes, &M::COORDINATES)
-    });
-    match checked {
-        Some(r) => r?,
-        None => return Ok(()),
-    }
-    if sc.model == "shen2023" {
-        sc.controller_settings::<2>(4)?;
+    if let Some(model) = flexarm_registry::find(&sc.model) {
+        sc.run_config(&model.shape(), model.coordinates())?;
     }
     Ok(())
 }

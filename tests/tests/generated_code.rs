@@ -1,12 +1,12 @@
 //! The emitted Rust (after Horner nesting, CSE and formatting) evaluates to the same values as
 //! the canonical symbolic expressions it was generated from.
 
-use flexarm::models::{
+use flexarm::GeneratedModel;
+use flexarm_codegen::Dynamics;
+use flexarm_registry::{
     flexarm_model_chain3 as chain3, flexarm_model_chain4 as chain4, flexarm_model_rigid2 as rigid2,
     flexarm_model_shen2023 as shen2023, Chain3, Chain4, Rigid2, Shen2023,
 };
-use flexarm::GeneratedModel;
-use flexarm_codegen::Dynamics;
 use flexarm_tests::{model_file, random_state, rng};
 
 fn check<M: GeneratedModel<N>, const N: usize>() {

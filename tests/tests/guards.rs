@@ -1,16 +1,20 @@
 //! Numerical guards: each ill-conditioned, non-finite or diverging case ends in a typed error or
 //! a counted, reported skip, never in a silently wrong number. One regression test per guard:
 //! the payload estimator (runtime/src/control/payload_estimator.rs), the CARE solver
-//! (runtime/src/riccati.rs) and the simulator's divergence stop (runtime/src/simulate.rs).
+//! (runtime/src/numerics/riccati.rs) and the simulator's divergence stop
+//! (runtime/src/sim/engine.rs).
 
 use flexarm::control::payload_estimator::{EstimatorSettings, PayloadEstimator, UpdateStatus};
-use flexarm::integrator::State;
-use flexarm::models::Shen2023;
-use flexarm::plant::{Disturbance, Plant};
-use flexarm::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
+use flexarm::dynamics::plant::{Disturbance, Plant};
+use flexarm::model::AnyModel;
+use flexarm::numerics::integrator::State;
+use flexarm::numerics::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
 use flexarm::scenario::Scenario;
-use flexarm::simulate::{run_scenario, run_with, write_outputs, Driver, Outcome, SimError};
+use flexarm::sim::engine::{run_with, Driver, Failure, Outcome, SimError};
+use flexarm::sim::output::write_outputs;
 use flexarm::GeneratedModel;
+use flexarm_registry::run_scenario;
+use flexarm_registry::Shen2023;
 use nalgebra::{Matrix2, Matrix3, SMatrix, Vector3};
 use std::path::PathBuf;
 
@@ -334,7 +338,7 @@ fn care_never_returns_a_non_finite_gain() {
                     sol.k.iter().chain(sol.p.iter()).all(|x| x.is_finite()),
                     "{what} × {s:e}: {sol:?}"
                 );
-                assert!(sol.residual <= flexarm::riccati::TOLERANCE);
+                assert!(sol.residual <= flexarm::numerics::riccati::TOLERANCE);
             }
         }
     }
@@ -372,7 +376,7 @@ impl Driver<9> for Kick {
         _t: f64,
         _y: &State<9>,
         tau: &mut [f64],
-    ) -> Result<(), SimError> {
+    ) -> Result<(), Failure> {
         tau.fill(0.0);
         if k >= self.from {
             tau[self.joint] = self.value;
@@ -383,7 +387,8 @@ impl Driver<9> for Kick {
 
 fn run_kick(sc: &Scenario, mut kick: Kick) -> Result<Outcome, SimError> {
     let plant = Plant::<Shen2023, 9>::new(sc.payload, &sc.damping, Disturbance::None);
-    run_with(sc, &plant, &mut kick, &mut |_, _| {})
+    let config = sc.run_config(&Shen2023.shape(), Shen2023.coordinates())?;
+    run_with(&config, &plant, &mut kick, &mut |_, _| {})
 }
 
 /// The quantities a failure may name: a coordinate or its rate, a torque, the mass matrix.
@@ -405,9 +410,10 @@ fn assert_failed(result: Result<Outcome, SimError>, rate: f64, from: f64, to: f6
         Err(e) => e,
     };
     let text = e.to_string();
-    let SimError::Failed { time, message } = e else {
+    let SimError::Failed { time, failure } = e else {
         panic!("not a run failure: {text}");
     };
+    let message = failure.to_string();
     assert!(
         (from..=to).contains(&time) && (time * rate - (time * rate).round()).abs() < 1e-9,
         "time {time} not a sample instant in [{from}, {to}]: {text}"
@@ -496,8 +502,8 @@ fn divergence_names_the_coordinate() {
 
 #[test]
 fn failed_run_writes_no_file() {
-    // The CLI's sequence (runtime/src/bin/flexarm.rs: run_scenario, then write_outputs only on
-    // success; runtime/tests/simulate_cli.rs checks the binary itself): a diverging scenario
+    // The CLI's sequence (runtime/cli/src/main.rs: run the model, then write_outputs only on
+    // success; runtime/cli/tests/simulate_cli.rs checks the binary itself): a diverging scenario
     // leaves the output directory without trajectory.csv or summary.json.
     let text = SCENARIO
         .replace("duration = 2.0", "duration = 5.0")

@@ -3,10 +3,10 @@
 //! ΔM = 0.5; at ΔM = 5 W-ANN no later than ANN, and within 3 s. The vibration claims it misses
 //! are reported by `flexarm reproduce`.
 
-use flexarm::closed_loop::run_closed;
-use flexarm::models::Shen2023;
-use flexarm::reproduce::{metrics, RunMetrics};
+use flexarm::model::AnyModel;
 use flexarm::scenario::Scenario;
+use flexarm_cli::metrics::{metrics, RunMetrics};
+use flexarm_registry::{run_scenario, Shen2023};
 use flexarm_tests::workspace_root;
 
 fn run(name: &str, duration: Option<f64>) -> RunMetrics {
@@ -16,9 +16,8 @@ fn run(name: &str, duration: Option<f64>) -> RunMetrics {
         sc.samples = (d * sc.control_rate).round() as usize;
         sc.duration = sc.samples as f64 / sc.control_rate;
     }
-    let o = run_closed::<Shen2023, 9, 6, 2, 4, 8, 12>(&sc, &mut |_, _| {})
-        .unwrap_or_else(|e| panic!("{name}: {e}"));
-    metrics(&o.csv, sc.payload, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"))
+    let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+    metrics(&o.trajectory, sc.payload, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 /// The four W-ANN and ANN runs at full length, two at a time.
@@ -83,43 +82,41 @@ fn tracking_settles_as_the_acceptance_asks() {
     );
 }
 
-/// The improved w-ann-dm5 file with `from` replaced by `to`, as a scenario's controller settings.
+/// The improved w-ann-dm5 file with `from` replaced by `to`, as a run configuration.
 fn settings_with(from: &str, to: &str) -> Result<(), String> {
     let path = workspace_root().join("scenarios/improved/w-ann-dm5.toml");
     let text = std::fs::read_to_string(&path).expect("scenario");
     assert!(text.contains(from), "{from}");
     let sc =
         Scenario::from_str(&text.replace(from, to), "edited.toml").map_err(|e| e.to_string())?;
-    sc.controller_settings::<2>(4)
+    sc.run_config(&Shen2023.shape(), Shen2023.coordinates())
         .map(|_| ())
         .map_err(|e| e.to_string())
 }
 
 #[test]
-fn startup_and_lqr_kind_are_validated() {
+fn startup_and_lqr_are_validated() {
     assert_eq!(
         settings_with("kind = \"blend\"", "kind = \"blend\""),
         Ok(())
     );
-    let shaped = settings_with(
-        "kind = \"blend\"\nduration = 1.5",
-        "kind = \"shaped\"\nduration = 1.5\nmodes = 5",
-    )
-    .expect_err("5 modes of 4");
+    let shaped =
+        settings_with("kind = \"blend\"", "kind = \"shaped\"").expect_err("no shaped start-up");
     assert!(
-        shaped.contains("controller.startup.modes") && shaped.contains("from 1 to 4"),
+        shaped.contains("controller.startup") && shaped.contains("unknown variant"),
         "{shaped}"
     );
     let short = settings_with("duration = 1.5", "duration = 0.0").expect_err("zero duration");
     assert!(short.contains("controller.startup.duration"), "{short}");
-    let q = settings_with("1e8, 1e8, 1.0, 1.0]", "1e8]").expect_err("short Q");
+    let q = settings_with("10.0, 10.0, 10.0]", "10.0]").expect_err("short Q");
     assert!(
-        q.contains("controller.lqr.q") && q.contains("needs 12"),
+        q.contains("controller.lqr.q") && q.contains("needs 8"),
         "{q}"
     );
-    let kind = settings_with("kind = \"reference\"", "kind = \"modal\"").expect_err("bad kind");
-    assert!(
-        kind.contains("controller.lqr.kind") || kind.contains("unknown variant"),
-        "{kind}"
-    );
+    let kind = settings_with(
+        "manifold = \"eq8\"",
+        "manifold = \"eq8\"\nkind = \"reference\"",
+    )
+    .expect_err("no LQR kinds");
+    assert!(kind.contains("controller.lqr.kind"), "{kind}");
 }

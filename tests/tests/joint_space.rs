@@ -1,18 +1,19 @@
-//! The joint-space model (MODEL.md §3) against the full system: same accelerations at zero
+//! The joint-space model (docs/model.md §3) against the full system: same accelerations at zero
 //! momentum, Ṁ* − 2H* skew with Ṁ* by finite differences, the Schur identity of eq. 9, and
 //! the fast subsystem's frequencies against the full system's free vibration.
 
-use flexarm::joint_space::{JointSpaceModel, JointSpaceWorkspace};
-use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
-use flexarm::plant::{mass_matrix, Disturbance, Plant, PlantWorkspace};
-use flexarm::simulate::zero_momentum;
+use flexarm::dynamics::joint_space::JointSpaceWorkspace;
+use flexarm::dynamics::plant::{mass_matrix, Disturbance, Plant, PlantWorkspace};
+use flexarm::model::JointSpaceOf;
+use flexarm::sim::engine::zero_momentum;
 use flexarm::GeneratedModel;
+use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm_tests::{random_state, rng};
 use nalgebra::{DMatrix, SMatrix, SVector};
 
 const N: usize = paper::DOF;
-const NV: usize = 6;
-type Reduced = JointSpaceModel<Shen2023, N, NV, 2, 4>;
+const NV: usize = paper::JOINTS + paper::MODES;
+type Reduced = JointSpaceOf<Shen2023>;
 
 fn nu_of(zeta: &[f64; N]) -> [f64; NV] {
     let mut nu = [0.0; NV];
@@ -277,40 +278,6 @@ fn held_joint_frequencies_match_the_full_system() {
             }
         }
     }
-}
-
-#[test]
-fn modal_reference_system_has_the_held_joint_modes_and_a_double_integrator() {
-    let mut ws = JointSpaceWorkspace::default();
-    let theta = [0.7, 1.3];
-    let reduced = Reduced::new(1.5);
-    let (a, b, forced) = reduced
-        .modal_reference_system::<12>(&mut ws, &theta, 0.5)
-        .expect("system");
-    let w = reduced
-        .held_joint_frequencies(&mut ws, &theta)
-        .expect("frequencies");
-    // Eigenvalues ±iω of the modal block, zeros of the joint-offset block.
-    let mut imag: Vec<f64> = DMatrix::from_fn(12, 12, |i, j| a[(i, j)])
-        .complex_eigenvalues()
-        .iter()
-        .map(|l| l.im)
-        .filter(|x| *x > 1e-6)
-        .collect();
-    imag.sort_by(f64::total_cmp);
-    for (x, y) in imag.iter().zip(&w) {
-        assert!((x - y).abs() < 1e-8 * y, "{x} vs {y}");
-    }
-    assert_eq!(
-        b.fixed_view::<2, 2>(10, 0),
-        SMatrix::<f64, 2, 2>::identity()
-    );
-    // The forced response q = −F θ̈ solves (K − Ω² M_ff) q = −M_fr θ̈ for a 0.5 rad/s motion:
-    // checked by substituting into the modal rows of A.
-    let acc = SVector::<f64, 2>::new(0.3, -0.2);
-    let q = -(forced * acc);
-    let qdd = a.fixed_view::<4, 4>(4, 0) * q + b.fixed_view::<4, 2>(4, 0) * acc;
-    assert!((qdd + q * 0.25).norm() < 1e-10 * q.norm(), "q̈ = −Ω² q");
 }
 
 #[test]

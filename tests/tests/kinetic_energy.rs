@@ -24,11 +24,11 @@
 //! generator's symbolic derivation, its modal constants or its coordinate ordering shows up
 //! as an energy mismatch.
 
-use flexarm::models::{
-    flexarm_model_chain3, flexarm_model_chain4, flexarm_model_shen2023, Chain3, Chain4, Shen2023,
-};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary, Model};
+use flexarm_registry::{
+    flexarm_model_chain3, flexarm_model_chain4, flexarm_model_shen2023, Chain3, Chain4, Shen2023,
+};
 use flexarm_tests::{mass_matrix, model_file, random_state, rng};
 use std::f64::consts::PI;
 

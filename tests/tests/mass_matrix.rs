@@ -5,11 +5,11 @@
 // Index loops read like the matrix formulas they check.
 #![allow(clippy::needless_range_loop)]
 
-use flexarm::models::{
+use flexarm::GeneratedModel;
+use flexarm_registry::{
     flexarm_model_chain3 as chain3, flexarm_model_chain4 as chain4, flexarm_model_rigid2 as rigid2,
     flexarm_model_shen2023 as shen2023, Chain3, Chain4, Rigid2, Shen2023,
 };
-use flexarm::GeneratedModel;
 use flexarm_tests::{
     coriolis_matrix, mass_matrix, mass_matrix_partials, max_abs, random_state, rng,
 };

@@ -1,11 +1,12 @@
 //! The simulated plant against physics: momentum and energy conservation, RK4's order of
 //! convergence against the adaptive integrator, the shipped scenarios, and the guards.
 
-use flexarm::integrator::Method;
-use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
-use flexarm::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::numerics::integrator::Method;
 use flexarm::scenario::Scenario;
-use flexarm::simulate::{run, Outcome, SimError};
+use flexarm::sim::engine::{Failure, Outcome, SimError};
+use flexarm_registry::run_scenario;
+use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm_tests::workspace_root;
 use std::path::{Path, PathBuf};
 
@@ -16,7 +17,7 @@ fn scenario(rel: &str) -> Scenario {
 }
 
 fn simulate(sc: &Scenario) -> Outcome {
-    run::<Shen2023, N>(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
+    run_scenario(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"))
 }
 
 #[test]
@@ -27,10 +28,7 @@ fn momentum_stays_zero_under_sinusoidal_torques() {
         atol: 1e-14,
     };
     let s = simulate(&sc).summary;
-    assert!(
-        s.max_abs_px < 1e-9 && s.max_abs_py < 1e-9 && s.max_abs_l0 < 1e-9,
-        "{s:?}"
-    );
+    assert!(s.max_abs_momentum().expect("free-floating") < 1e-9, "{s:?}");
     // The torques do move the arm (a few radians), so the check is not vacuous.
     assert!(s.final_zeta[3].abs() > 0.5 && s.energy_final > 1.0, "{s:?}");
 }
@@ -38,26 +36,24 @@ fn momentum_stays_zero_under_sinusoidal_torques() {
 #[test]
 fn energy_is_conserved_in_free_vibration() {
     let sc = scenario("scenarios/open-loop/free-vibration.toml");
-    assert!(sc.zero_momentum && matches!(sc.input, flexarm::scenario::Input::Zero));
+    assert!(sc.zero_momentum && matches!(sc.input, flexarm::sim::open_loop::Input::Zero));
     let s = simulate(&sc).summary;
     assert!(
         s.max_abs_energy_change < 1e-9 * s.energy_initial,
         "energy drift {:e}",
         s.max_abs_energy_change / s.energy_initial
     );
-    assert!(
-        s.max_abs_px < 1e-9 && s.max_abs_py < 1e-9 && s.max_abs_l0 < 1e-9,
-        "{s:?}"
-    );
+    assert!(s.max_abs_momentum().expect("free-floating") < 1e-9, "{s:?}");
 }
 
 fn final_state(sc: &Scenario) -> Vec<f64> {
     let o = simulate(sc);
-    let last = o.csv.lines().last().expect("rows");
-    last.split(',')
+    let tr = &o.trajectory;
+    tr.row(tr.rows() - 1)
+        .iter()
         .skip(1)
         .take(2 * N)
-        .map(|v| v.parse().expect("number"))
+        .copied()
         .collect()
 }
 
@@ -142,11 +138,11 @@ fn every_shipped_scenario_keeps_the_momentum_zero() {
                     files.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
                 {
                     let sc = Scenario::from_file(f).unwrap_or_else(|e| panic!("{e}"));
-                    let s = flexarm::simulate::run_scenario(&sc, &mut |_, _| {})
+                    let s = run_scenario(&sc, &mut |_, _| {})
                         .unwrap_or_else(|e| panic!("{e}"))
                         .summary;
                     assert!(
-                        s.max_abs_px < 1e-6 && s.max_abs_py < 1e-6 && s.max_abs_l0 < 1e-6,
+                        s.max_abs_momentum().expect("free-floating") < 1e-6,
                         "{}: {s:?}",
                         f.display()
                     );
@@ -171,12 +167,18 @@ kind = "constant"
 torque = [300.0, 300.0]
 "#;
     let sc = Scenario::from_str(text, "diverging.toml").expect("valid scenario");
-    match run::<Shen2023, N>(&sc, &mut |_, _| {}) {
-        Err(SimError::Failed { time, message }) => {
+    match run_scenario(&sc, &mut |_, _| {}) {
+        Err(SimError::Failed { time, failure }) => {
             assert!(time > 0.0 && time < 5.0, "{time}");
             assert!(
-                message.contains("not finite") || message.contains("mass matrix"),
-                "{message}"
+                matches!(
+                    failure,
+                    Failure::NotFinite { .. }
+                        | Failure::NotFiniteInStep { .. }
+                        | Failure::OutOfRange { .. }
+                        | Failure::Plant { .. }
+                ),
+                "{failure}"
             );
         }
         Err(e) => panic!("unexpected error {e}"),
@@ -205,7 +207,7 @@ fn singular_mass_matrix_is_an_error() {
 fn identical_runs_give_identical_trajectories() {
     let sc = scenario("scenarios/open-loop/free-vibration.toml");
     let (a, b) = (simulate(&sc), simulate(&sc));
-    assert_eq!(a.csv, b.csv);
+    assert_eq!(a.trajectory.to_csv(), b.trajectory.to_csv());
     let mut sa = a.summary;
     let mut sb = b.summary;
     sa.wall_s = 0.0;
@@ -218,18 +220,7 @@ fn modal_damping_dissipates_energy() {
     let mut sc = scenario("scenarios/open-loop/free-vibration.toml");
     sc.damping = vec![0.02; 4];
     let o = simulate(&sc);
-    let energy: Vec<f64> = o
-        .csv
-        .lines()
-        .skip(1)
-        .map(|l| {
-            l.split(',')
-                .nth(21)
-                .expect("energy")
-                .parse()
-                .expect("number")
-        })
-        .collect();
+    let energy: Vec<f64> = o.trajectory.column("energy").expect("energy").collect();
     for w in energy.windows(2) {
         assert!(
             w[1] <= w[0] * (1.0 + 1e-12),

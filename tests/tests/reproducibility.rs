@@ -1,7 +1,7 @@
 //! `flexarm reproduce` gives byte-identical trajectories, summaries and figures whatever the
 //! number of worker threads (runs are independent and written by name, not by finishing order).
 
-use flexarm::reproduce::reproduce;
+use flexarm_cli::reproduce::reproduce;
 use flexarm_tests::workspace_root;
 use std::path::Path;
 

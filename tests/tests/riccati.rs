@@ -1,10 +1,13 @@
-//! The CARE solver (runtime/src/riccati.rs): SLICOT's SB02MD example, the paper's fast system
+//! The CARE solver (runtime/src/numerics/riccati.rs): SLICOT's SB02MD example, the paper's fast system
 //! (MODEL.md §4–5) at 20 configurations, cold against warm starts, random stabilisable systems,
 //! and the cases that must fail: non-stabilisable pairs, undamped modes Q does not see, bad input.
 
-use flexarm::joint_space::{JointSpaceModel, JointSpaceWorkspace};
-use flexarm::models::Shen2023;
-use flexarm::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError, TOLERANCE};
+use flexarm::dynamics::joint_space::JointSpaceWorkspace;
+use flexarm::model::JointSpaceOf;
+use flexarm::numerics::riccati::{
+    solve_care, solve_care_warm, CareSolution, RiccatiError, TOLERANCE,
+};
+use flexarm_registry::Shen2023;
 use flexarm_tests::rng;
 use nalgebra::{Cholesky, DMatrix, Matrix2, SMatrix, Vector2};
 use rand::Rng;
@@ -13,7 +16,7 @@ type Fast = (SMatrix<f64, 8, 8>, SMatrix<f64, 8, 2>);
 
 /// A_f, B_f of eq. 43 (with the errata) at θ, θ̇ = 0.
 fn fast_system(payload: f64, theta: [f64; 2]) -> Fast {
-    let model = JointSpaceModel::<Shen2023, 9, 6, 2, 4>::new(payload);
+    let model = JointSpaceOf::<Shen2023>::new(payload);
     let sp = model
         .singular_perturbation(&mut JointSpaceWorkspace::default(), &theta, &[0.0, 0.0])
         .expect("mass matrix positive definite");

@@ -16,9 +16,9 @@
 // Index loops read like the matrix formulas they implement.
 #![allow(clippy::needless_range_loop)]
 
-use flexarm::models::{flexarm_model_rigid2 as rigid2, Rigid2};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary};
+use flexarm_registry::{flexarm_model_rigid2 as rigid2, Rigid2};
 use flexarm_tests::{
     coriolis_matrix, mass_matrix, mass_matrix_partials, max_abs, model_file, random_state, rng,
 };

@@ -2,7 +2,7 @@
 //! |x| ≤ 100 and 2 ulp up to the documented range where the value is not tiny, 1e-28
 //! absolute near zeros.
 
-use flexarm::models::flexarm_model_shen2023::{sin_cos, SIN_COS_MAX_ABS};
+use flexarm_registry::flexarm_model_shen2023::{sin_cos, SIN_COS_MAX_ABS};
 use rand::Rng;
 
 /// Distance in units of the last place of the reference, with an absolute floor.

@@ -206,7 +206,7 @@ impl<const N: usize> Default for RegressionBuffers<N> {
 
 /// Forms the rows of η = φ·m into `phi`, `eta` and returns how many there are: N rows of the
 /// equations of motion (MODEL.md §5, eq. 14 on the full system; `q` the generalized forces,
-/// `acc` needed) or the 3 base-momentum rows (only `rate` needed).
+/// `acc` needed) or the base-momentum rows, 3 of a free-floating model (only `rate` needed).
 #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 pub fn regression_rows<M: GeneratedModel<N>, const N: usize>(
     kind: Regression,
@@ -222,7 +222,7 @@ pub fn regression_rows<M: GeneratedModel<N>, const N: usize>(
     M::mass_matrix(zeta, &trig, &mut b.m0, &mut b.cm);
     match kind {
         Regression::Momentum => {
-            for i in 0..3 {
+            for i in 0..M::BASE {
                 phi[i] = 0.0;
                 eta[i] = 0.0;
                 for j in 0..N {
@@ -230,7 +230,7 @@ pub fn regression_rows<M: GeneratedModel<N>, const N: usize>(
                     eta[i] -= b.m0[i][j] * rate[j];
                 }
             }
-            3
+            M::BASE
         }
         Regression::EquationsOfMotion => {
             M::coriolis_forces(zeta, rate, &trig, &mut b.h0v, &mut b.chv);

@@ -3,18 +3,21 @@
 
 /// Immutable network layout: centres and widths.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RbfLayout<const NI: usize> {
-    /// Unit centres in input space.
-    pub centres: Vec<[f64; NI]>,
+pub struct RbfLayout {
+    /// Input dimension.
+    pub inputs: usize,
+    /// Unit centres in input space, unit after unit (`inputs` values each).
+    pub centres: Vec<f64>,
     /// Unit widths bⱼ.
     pub widths: Vec<f64>,
 }
 
-impl<const NI: usize> RbfLayout<NI> {
-    /// `units` centres and widths drawn uniformly in the given open intervals by a seeded
-    /// generator (splitmix64), so a layout is reproducible from its seed.
+impl RbfLayout {
+    /// `units` centres of `inputs` coordinates and widths drawn uniformly in the given open
+    /// intervals by a seeded generator (splitmix64), so a layout is reproducible from its seed.
     pub fn seeded(
         units: usize,
+        inputs: usize,
         centre_range: (f64, f64),
         width_range: (f64, f64),
         seed: u64,
@@ -30,13 +33,17 @@ impl<const NI: usize> RbfLayout<NI> {
             let u = ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64;
             lo + (hi - lo) * u
         };
-        let centres = (0..units)
-            .map(|_| std::array::from_fn(|_| uniform(centre_range.0, centre_range.1)))
+        let centres = (0..units * inputs)
+            .map(|_| uniform(centre_range.0, centre_range.1))
             .collect();
         let widths = (0..units)
             .map(|_| uniform(width_range.0, width_range.1))
             .collect();
-        RbfLayout { centres, widths }
+        RbfLayout {
+            inputs,
+            centres,
+            widths,
+        }
     }
 
     /// Number of units.
@@ -45,8 +52,10 @@ impl<const NI: usize> RbfLayout<NI> {
     }
 
     /// φ(x) into `out` (length = units).
-    pub fn activations(&self, x: &[f64; NI], out: &mut [f64]) {
-        for ((o, c), b) in out.iter_mut().zip(&self.centres).zip(&self.widths) {
+    pub fn activations(&self, x: &[f64], out: &mut [f64]) {
+        debug_assert_eq!(x.len(), self.inputs, "network input dimension");
+        let centres = self.centres.chunks_exact(self.inputs.max(1));
+        for ((o, c), b) in out.iter_mut().zip(centres).zip(&self.widths) {
             let d2: f64 = x.iter().zip(c).map(|(xi, ci)| (xi - ci) * (xi - ci)).sum();
             // Far from a centre the unit is 0 to within f64 anyway; skipping exp there avoids
             // libm's slow underflow path.
@@ -58,8 +67,8 @@ impl<const NI: usize> RbfLayout<NI> {
 
 /// Network weights Ŵ (units × outputs) and the activation buffer.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RbfNetwork<const NI: usize, const NO: usize> {
-    layout: RbfLayout<NI>,
+pub struct RbfNetwork<const NO: usize> {
+    layout: RbfLayout,
     /// Learning rate γ0 (a scalar times the identity).
     pub gamma: f64,
     /// Weights, one row per unit.
@@ -67,9 +76,9 @@ pub struct RbfNetwork<const NI: usize, const NO: usize> {
     phi: Vec<f64>,
 }
 
-impl<const NI: usize, const NO: usize> RbfNetwork<NI, NO> {
+impl<const NO: usize> RbfNetwork<NO> {
     /// A network with Ŵ(0) = 0.
-    pub fn new(layout: RbfLayout<NI>, gamma: f64) -> Self {
+    pub fn new(layout: RbfLayout, gamma: f64) -> Self {
         let n = layout.units();
         RbfNetwork {
             layout,
@@ -80,7 +89,7 @@ impl<const NI: usize, const NO: usize> RbfNetwork<NI, NO> {
     }
 
     /// f̂ = Ŵᵀφ(x) (eq. 33); also keeps φ(x) for [`RbfNetwork::adapt`].
-    pub fn output(&mut self, x: &[f64; NI]) -> [f64; NO] {
+    pub fn output(&mut self, x: &[f64]) -> [f64; NO] {
         self.layout.activations(x, &mut self.phi);
         let mut f = [0.0; NO];
         for (w, p) in self.weights.iter().zip(&self.phi) {
@@ -107,22 +116,23 @@ mod tests {
 
     #[test]
     fn seeded_layout_is_reproducible_and_in_range() {
-        let a = RbfLayout::<3>::seeded(25, (0.0, 0.1), (0.0, 0.1), 7);
-        let b = RbfLayout::<3>::seeded(25, (0.0, 0.1), (0.0, 0.1), 7);
+        let a = RbfLayout::seeded(25, 3, (0.0, 0.1), (0.0, 0.1), 7);
+        let b = RbfLayout::seeded(25, 3, (0.0, 0.1), (0.0, 0.1), 7);
         assert_eq!(a, b);
-        assert_ne!(a, RbfLayout::<3>::seeded(25, (0.0, 0.1), (0.0, 0.1), 8));
-        assert!(a.centres.iter().flatten().all(|&c| c > 0.0 && c < 0.1));
+        assert_ne!(a, RbfLayout::seeded(25, 3, (0.0, 0.1), (0.0, 0.1), 8));
+        assert!(a.centres.iter().all(|&c| c > 0.0 && c < 0.1));
         assert!(a.widths.iter().all(|&w| w > 0.0 && w < 0.1));
     }
 
     #[test]
     fn adaptation_descends_the_sliding_error() {
         // With s = f̂ − f_target the law Ŵ̇ = −γφsᵀ drives f̂ to the target at a fixed input.
-        let layout = RbfLayout::<1> {
-            centres: vec![[0.0], [0.5]],
+        let layout = RbfLayout {
+            inputs: 1,
+            centres: vec![0.0, 0.5],
             widths: vec![0.5, 0.5],
         };
-        let mut net = RbfNetwork::<1, 2>::new(layout, 5.0);
+        let mut net = RbfNetwork::<2>::new(layout, 5.0);
         let target = [1.0, -2.0];
         for _ in 0..2000 {
             let f = net.output(&[0.2]);
@@ -137,8 +147,9 @@ mod tests {
 
     #[test]
     fn units_are_gaussian() {
-        let layout = RbfLayout::<2> {
-            centres: vec![[0.0, 0.0]],
+        let layout = RbfLayout {
+            inputs: 2,
+            centres: vec![0.0, 0.0],
             widths: vec![2.0],
         };
         let mut out = [0.0];

@@ -113,7 +113,7 @@ fn good_with(from: &str, to: &str) -> String {
 /// The paper's W-ANN scenario with one edit, asserting that the edit applies.
 fn paper_with(from: &str, to: &str) -> String {
     let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper/w-ann-dm5.toml"),
     )
     .expect("paper scenario");
     assert!(text.contains(from), "{from:?} not in w-ann-dm5.toml");
@@ -413,17 +413,22 @@ fn scenario_unknown_model() {
         &[
             "scenario.toml:1: model",
             "unknown model \"shen2099\"",
-            "allowed: shen2023",
+            "allowed (models/*.toml, registered by cargo xtask regenerate):",
+            "shen2023",
         ],
     );
 }
 
 #[test]
-fn scenario_controller_on_another_model() {
+fn scenario_controller_sized_for_another_model() {
     scenario_row(
-        "scenario_controller_on_another_model",
+        "scenario_controller_sized_for_another_model",
         &paper_with("model = \"shen2023\"", "model = \"chain3\""),
-        &["controller", "shen2023", "not chain3"],
+        &[
+            "controller.lambda",
+            "needs 3 values (one per joint)",
+            "got 2",
+        ],
     );
 }
 
@@ -595,14 +600,18 @@ fn scenario_disabled_network_setting_out_of_range() {
 }
 
 #[test]
-fn scenario_startup_modes_out_of_range() {
+fn scenario_startup_unknown_kind() {
     scenario_row(
-        "scenario_startup_modes_out_of_range",
+        "scenario_startup_unknown_kind",
         &paper_with(
             "[controller.td]",
-            "[controller.startup]\nkind = \"shaped\"\nduration = 1.5\nmodes = 9\n\n[controller.td]",
+            "[controller.startup]\nkind = \"shaped\"\nduration = 1.5\n\n[controller.td]",
         ),
-        &["controller.startup.modes", "from 1 to 4", "got 9"],
+        &[
+            "controller.startup.kind",
+            "unknown variant `shaped`",
+            "`none` or `blend`",
+        ],
     );
 }
 
@@ -660,10 +669,10 @@ fn cli_missing_argument() {
     cli_row(
         "cli_missing_argument",
         &good_scenario,
-        &["simulate", "scenario.toml"],
+        &["simulate"],
         2,
         &[
-            "required arguments were not provided: --out <OUT>",
+            "required arguments were not provided: <SCENARIO>",
             "usage: flexarm simulate",
         ],
     );
@@ -734,7 +743,7 @@ fn cli_eval_unknown_model() {
         2,
         &[
             "--model: unknown model \"shen2024\"",
-            "allowed: shen2023, chain3, chain4, rigid2",
+            "allowed (models/*.toml, registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
         ],
     );
 }
@@ -911,7 +920,7 @@ fn cli_eval_repeated_argument() {
 /// A scenarios directory with a `paper/` profile holding `text` as `w-ann-dm5.toml` and the
 /// other shipped paper runs unchanged.
 fn profile_with(d: &Path, text: &str) {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper");
     let dst = d.join("scenarios/paper");
     std::fs::create_dir_all(&dst).expect("mkdir");
     for e in std::fs::read_dir(&src).expect("paper/").flatten() {
@@ -1041,7 +1050,7 @@ fn cli_reproduce_no_profiles() {
 }
 
 fn paper_profile(d: &Path) {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper");
     let dst = d.join("profiles/paper");
     std::fs::create_dir_all(&dst).expect("mkdir");
     for e in std::fs::read_dir(src).expect("scenarios/paper").flatten() {
@@ -1147,14 +1156,15 @@ fn tests_in(source: &str) -> Vec<String> {
 /// The table in docs/bad-input.md and these tests stay one to one.
 #[test]
 fn every_test_has_its_row_in_the_table() {
-    let doc =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/bad-input.md"))
-            .expect("docs/bad-input.md");
+    let doc = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/bad-input.md"),
+    )
+    .expect("docs/bad-input.md");
     for name in tests_in(include_str!("bad_input.rs")) {
         if name == "every_test_has_its_row_in_the_table" {
             continue;
         }
-        let row = format!("`runtime/tests/bad_input.rs`: `{name}` |");
+        let row = format!("`runtime/cli/tests/bad_input.rs`: `{name}` |");
         assert!(
             doc.contains(&row),
             "docs/bad-input.md has no row for {name}"

@@ -1,7 +1,7 @@
-//! `flexarm eval`: the generated matrices at one state, for cross-checks against other
+//! The generated matrices at one state (`flexarm eval`), for cross-checks against other
 //! derivations.
 
-use crate::model::GeneratedModel;
+use super::GeneratedModel;
 use serde::Serialize;
 
 /// The matrices at one state. Key names are a stable interface.
@@ -30,6 +30,15 @@ pub struct Evaluation {
     /// Stiffness matrix.
     #[serde(rename = "K")]
     pub k: Vec<Vec<f64>>,
+    /// The payload mass M and H are evaluated at, when asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub payload: Option<f64>,
+    /// M = M0 + m·Cm at the payload.
+    #[serde(rename = "M", skip_serializing_if = "Option::is_none")]
+    pub m: Option<Vec<Vec<f64>>>,
+    /// H = H0 + m·CH at the payload.
+    #[serde(rename = "H", skip_serializing_if = "Option::is_none")]
+    pub h: Option<Vec<Vec<f64>>>,
 }
 
 /// A state vector that does not fit the model.
@@ -61,6 +70,9 @@ pub enum EvalError {
         /// The value.
         value: f64,
     },
+    /// A payload mass that is negative or not finite.
+    #[error("--payload: must be a finite mass >= 0 kg, got {0}")]
+    Payload(f64),
 }
 
 fn to_array<M: GeneratedModel<N>, const N: usize>(
@@ -89,11 +101,23 @@ fn rows<const N: usize>(m: &[[f64; N]; N]) -> Vec<Vec<f64>> {
     m.iter().map(|r| r.to_vec()).collect()
 }
 
-/// Evaluates M0, Cm, H0, CH and K of model `M` at (ζ, ζ̇).
+/// `a + m·b` entry by entry.
+fn at_payload<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> Vec<Vec<f64>> {
+    a.iter()
+        .zip(b)
+        .map(|(ra, rb)| ra.iter().zip(rb).map(|(x, y)| x + m * y).collect())
+        .collect()
+}
+
+/// Evaluates M0, Cm, H0, CH and K of model `M` at (ζ, ζ̇), and M, H at `payload` if given.
 pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
     zeta: &[f64],
     zeta_dot: &[f64],
+    payload: Option<f64>,
 ) -> Result<Evaluation, EvalError> {
+    if let Some(m) = payload.filter(|m| !(m.is_finite() && *m >= 0.0)) {
+        return Err(EvalError::Payload(m));
+    }
     let z = to_array::<M, N>("--zeta", zeta)?;
     let zd = to_array::<M, N>("--zeta-dot", zeta_dot)?;
     let trig = M::trig(&z);
@@ -115,5 +139,8 @@ pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
         h0: rows(&h0),
         ch: rows(&ch),
         k: rows(&k),
+        payload,
+        m: payload.map(|p| at_payload(&m0, &cm, p)),
+        h: payload.map(|p| at_payload(&h0, &ch, p)),
     })
 }

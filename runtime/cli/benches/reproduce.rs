@@ -9,10 +9,10 @@ fn main() {
 
 #[divan::bench(sample_count = 3)]
 fn reproduce_both_profiles(b: divan::Bencher) {
-    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let out = tempfile::tempdir().expect("temp dir");
     b.bench(|| {
-        flexarm::reproduce::reproduce(&scenarios, &["paper", "improved"], out.path(), 2, None)
+        flexarm_cli::reproduce::reproduce(&scenarios, &["paper", "improved"], out.path(), 2, None)
             .expect("runs")
             .len()
     });

@@ -1,8 +1,8 @@
 //! `flexarm eval`: stable JSON keys and shapes, values equal to the library's, and clear
 //! errors with exit code 2 for bad arguments.
 
-use flexarm::models::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm::GeneratedModel;
+use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use std::process::{Command, Output};
 
 const ZETA: &str = "0.3,-0.2,0.4,0.7,-0.5,0.01,-0.004,0.2,-0.03";
@@ -139,7 +139,7 @@ fn unknown_model_lists_the_allowed_ones() {
             "--zeta-dot",
             ZETA_DOT,
         ],
-        "allowed: shen2023",
+        "registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
     );
 }
 

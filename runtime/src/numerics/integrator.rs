@@ -2,7 +2,7 @@
 //! Dormand–Prince 5(4). The input is held (zero-order hold) over a call, and the adaptive
 //! integrator ends each call exactly at the sample instant, never stepping across it.
 
-use crate::plant::PlantError;
+use crate::dynamics::plant::PlantError;
 
 /// Plant state (ζ, ζ̇); also used for its time derivative (ζ̇, ζ̈).
 #[derive(Copy, Clone, Debug, PartialEq)]

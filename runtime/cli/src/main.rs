@@ -5,9 +5,12 @@
 
 use clap::error::ErrorKind;
 use clap::{CommandFactory, Parser, Subcommand};
+use flexarm::model::evaluation::Evaluation;
+use flexarm::model::AnyModel;
 use flexarm::scenario::Scenario;
-use flexarm::simulate::{self, SimError};
-use flexarm::{eval, models, with_model};
+use flexarm::sim::engine::SimError;
+use flexarm::sim::output::write_outputs;
+use flexarm_cli::reproduce::{self, ReproduceError};
 use std::io::{IsTerminal, Write as _};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -25,10 +28,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Print M0, Cm, H0, CH and K of a model at one state as JSON.
+    /// Print M0, Cm, H0, CH and K of a model at one state as JSON (and M, H at --payload).
     Eval {
-        /// Model name: shen2023, chain3, chain4 or rigid2.
-        #[arg(long)]
+        /// A registered model (models/*.toml, registered by `cargo xtask regenerate`).
+        #[arg(long, help = model_help())]
         model: String,
         /// Generalized coordinates ζ, comma-separated, in the model's order.
         #[arg(
@@ -48,6 +51,9 @@ enum Command {
             value_parser = number
         )]
         zeta_dot: Vec<f64>,
+        /// Payload mass (kg): also print M = M0 + m·Cm and H = H0 + m·CH.
+        #[arg(long, allow_hyphen_values = true, value_parser = number)]
+        payload: Option<f64>,
     },
     /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved):
     /// per-run outputs, DIR/summary.json and DIR/report.md.
@@ -66,10 +72,23 @@ enum Command {
     Simulate {
         /// Scenario file (TOML), e.g. scenarios/open-loop/sinusoid.toml.
         scenario: PathBuf,
-        /// Output directory (created if missing).
+        /// Output directory (created if missing) [default: results/<scenario file stem>].
         #[arg(long)]
-        out: PathBuf,
+        out: Option<PathBuf>,
     },
+}
+
+/// `--model`'s help: the registered models, from the registry `cargo xtask regenerate` writes.
+fn model_help() -> String {
+    format!(
+        "Model name, one of the registered models (models/*.toml): {}",
+        flexarm_registry::NAMES.join(", ")
+    )
+}
+
+/// The registered model named by a scenario or `--model`.
+fn find_model(name: &str) -> Result<&'static dyn AnyModel, String> {
+    flexarm_registry::find(name).ok_or_else(|| flexarm_registry::unknown(name))
 }
 
 /// A number argument (NaN and infinities pass here and are rejected with the argument's
@@ -158,12 +177,21 @@ fn one_line_usage_error(e: &clap::Error) -> String {
     }
 }
 
-fn simulate(path: &Path, out: &Path) -> ExitCode {
+fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
     let scenario = match Scenario::from_file(path) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
+        }
+    };
+    let default_out;
+    let out = match out {
+        Some(o) => o,
+        None => {
+            let stem = path.file_stem().unwrap_or_default();
+            default_out = Path::new("results").join(stem);
+            &default_out
         }
     };
     if let Some(why) = unusable_out_dir(out) {
@@ -174,16 +202,30 @@ fn simulate(path: &Path, out: &Path) -> ExitCode {
             "give a directory for trajectory.csv and summary.json (created if missing)",
         );
     }
+    let model = match find_model(&scenario.model) {
+        Ok(m) => m,
+        Err(why) => {
+            eprintln!("error: {}", scenario.error("model", why));
+            return ExitCode::from(2);
+        }
+    };
+    let config = match scenario.run_config(&model.shape(), model.coordinates()) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(scenario.samples as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };
     let mut progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let result = simulate::run_scenario(&scenario, &mut progress);
+    let result = model.run(&config, &mut progress);
     bar.finish_and_clear();
     let outcome = match result {
-        Err(SimError::Input(e)) => {
+        Err(e @ (SimError::Input(_) | SimError::Mismatch { .. })) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
@@ -193,20 +235,24 @@ fn simulate(path: &Path, out: &Path) -> ExitCode {
         }
         Ok(o) => o,
     };
-    if let Err(e) = simulate::write_outputs(out, &outcome) {
+    if let Err(e) = write_outputs(out, &outcome) {
         eprintln!("error: {e}");
         return ExitCode::from(1);
     }
     let s = &outcome.summary;
+    let momenta = match (s.max_abs_px, s.max_abs_py, s.max_abs_l0) {
+        (Some(px), Some(py), Some(l0)) => {
+            format!("; max |px| {px:.1e}, |py| {py:.1e}, |l0| {l0:.1e}")
+        }
+        _ => String::new(),
+    };
     eprintln!(
-        "{}: {} s simulated in {:.2} s ({} right-hand sides); max |px| {:.1e}, |py| {:.1e}, |l0| {:.1e}",
+        "{}: {} s simulated in {:.2} s ({} right-hand sides){momenta}; wrote {}",
         path.display(),
         s.duration,
         s.wall_s,
         s.evaluations,
-        s.max_abs_px,
-        s.max_abs_py,
-        s.max_abs_l0
+        out.display()
     );
     ExitCode::SUCCESS
 }
@@ -228,7 +274,7 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
         .iter()
         .map(|p| scenarios.join(p))
         .filter(|d| d.is_dir())
-        .map(|d| flexarm::reproduce::profile_runs(&d).map_or(0, |r| r.len()))
+        .map(|d| reproduce::profile_runs(&d).map_or(0, |r| r.len()))
         .sum();
     if runs == 0 {
         return bad_argument(
@@ -248,7 +294,7 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let start = std::time::Instant::now();
-    match flexarm::reproduce::reproduce(scenarios, &PROFILES, out, threads, duration) {
+    match reproduce::reproduce(scenarios, &PROFILES, out, threads, duration) {
         Ok(all) => {
             let runs: usize = all.values().map(|p| p.len()).sum();
             eprintln!(
@@ -258,7 +304,7 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
             );
             ExitCode::SUCCESS
         }
-        Err(SimError::Input(e)) => {
+        Err(e @ ReproduceError::Input(_)) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
         }
@@ -282,7 +328,7 @@ fn main() -> ExitCode {
         }
     };
     match cli.command {
-        Command::Simulate { scenario, out } => simulate(&scenario, &out),
+        Command::Simulate { scenario, out } => simulate(&scenario, out.as_deref()),
         Command::Reproduce {
             out,
             scenarios,
@@ -292,23 +338,21 @@ fn main() -> ExitCode {
             model,
             zeta,
             zeta_dot,
+            payload,
         } => {
-            let result = with_model!(model.as_str(), |M, N| eval::evaluate::<M, N>(
-                &zeta, &zeta_dot
-            ));
-            match result {
-                None => {
-                    eprintln!(
-                        "error: --model: unknown model {model:?}; allowed: {}",
-                        models::NAMES.join(", ")
-                    );
-                    ExitCode::from(2)
+            let model = match find_model(&model) {
+                Ok(m) => m,
+                Err(why) => {
+                    eprintln!("error: --model: {why}");
+                    return ExitCode::from(2);
                 }
-                Some(Err(e)) => {
+            };
+            match model.evaluate(&zeta, &zeta_dot, payload) {
+                Err(e) => {
                     eprintln!("error: {e}");
                     ExitCode::from(2)
                 }
-                Some(Ok(ev)) => {
+                Ok(ev) => {
                     if let Some((arg, what)) = overflow(&ev) {
                         eprintln!(
                             "error: {arg}: the matrices overflow at this state ({what}); give smaller values"
@@ -340,13 +384,22 @@ fn main() -> ExitCode {
 
 /// The first non-finite matrix entry of an evaluation, with the argument that caused it:
 /// M0, Cm depend on ζ only, H0, CH on ζ and ζ̇.
-fn overflow(ev: &eval::Evaluation) -> Option<(&'static str, String)> {
+fn overflow(ev: &Evaluation) -> Option<(&'static str, String)> {
     let matrices = [
         ("M0", &ev.m0, "--zeta"),
         ("Cm", &ev.cm, "--zeta"),
         ("H0", &ev.h0, "--zeta, --zeta-dot"),
         ("CH", &ev.ch, "--zeta, --zeta-dot"),
     ];
+    let at_payload = [
+        ("M", ev.m.as_ref(), "--zeta, --payload"),
+        ("H", ev.h.as_ref(), "--zeta, --zeta-dot, --payload"),
+    ];
+    let matrices = matrices.into_iter().chain(
+        at_payload
+            .into_iter()
+            .filter_map(|(n, m, a)| Some((n, m?, a))),
+    );
     for (name, m, arg) in matrices {
         for (i, row) in m.iter().enumerate() {
             if let Some(j) = row.iter().position(|x| !x.is_finite()) {

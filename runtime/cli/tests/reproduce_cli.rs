@@ -26,7 +26,7 @@ const KEYS: [&str; 9] = [
 ];
 
 fn reproduce(out: &Path) {
-    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios");
+    let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let o = Command::new(env!("CARGO_BIN_EXE_flexarm"))
         .args(["reproduce", "--duration", "0.4", "--scenarios"])
         .arg(&scenarios)

@@ -1,9 +1,9 @@
-//! The full free-floating system as a plant: forward dynamics M ζ̈ = Q − Hζ̇ − Kζ − Dζ̇
-//! (MODEL.md §2), energy and momenta. Parameters in [`Plant`], buffers in [`PlantWorkspace`];
+//! The full system as a plant: forward dynamics M ζ̈ = Q − Hζ̇ − Kζ − Dζ̇ (docs/model.md §2),
+//! energy and, on a free-floating base, momenta. Parameters in [`Plant`], buffers in [`PlantWorkspace`];
 //! no allocation per evaluation.
 
-use crate::cholesky;
 use crate::model::GeneratedModel;
+use crate::numerics::cholesky;
 use nalgebra::{ArrayStorage, SMatrix, SVector};
 use std::marker::PhantomData;
 
@@ -17,7 +17,7 @@ pub type Vector<const N: usize> = SVector<f64, N>;
 pub enum Disturbance {
     /// ξ = 0.
     None,
-    /// The paper's ξᵢ = 0.3 θᵢ θ̇ᵢ sin t (MODEL.md §4).
+    /// The paper's ξᵢ = 0.3 θᵢ θ̇ᵢ sin t (docs/model.md §4).
     Paper,
 }
 
@@ -100,7 +100,7 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         for (&i, &r) in modal.iter().zip(ratios) {
             damping[i] = 2.0 * r * (M::STIFFNESS[i] * m[(i, i)]).sqrt();
         }
-        let joints = (0..N).filter(|&i| is_joint(M::COORDINATES[i])).collect();
+        let joints = (M::BASE..M::BASE + M::JOINTS).collect();
         Plant {
             payload,
             damping,
@@ -177,22 +177,21 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
     }
 
     /// Momenta of a free-floating system: (px, py, l0) with l0 about the inertial origin
-    /// (MODEL.md §2); rows 0 and 1 of Mζ̇ and (Mζ̇)₂ + x0·py − y0·px.
+    /// (docs/model.md §2); rows 0 and 1 of Mζ̇ and (Mζ̇)₂ + x0·py − y0·px. None on a fixed
+    /// base, whose momentum the mounting absorbs.
     pub fn momentum(
         &self,
         ws: &mut PlantWorkspace<N>,
         zeta: &[f64; N],
         zeta_dot: &[f64; N],
-    ) -> [f64; 3] {
+    ) -> Option<[f64; 3]> {
+        if !M::FREE_FLOATING {
+            return None;
+        }
         let m = mass_matrix::<M, N>(zeta, self.payload, ws);
         let p = m * Vector::<N>::from(*zeta_dot);
-        [p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]]
+        Some([p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]])
     }
-}
-
-/// True for a joint-angle coordinate θ1…θN (not the base attitude θ0).
-pub fn is_joint(name: &str) -> bool {
-    name.strip_prefix("theta").is_some_and(|k| k != "0")
 }
 
 /// M = M0 + m·Cm as a matrix (both are symmetric, so row- and column-major agree).

@@ -3,6 +3,8 @@
 //! true uncertainty (Fig. 5), joint tracking (Figs. 4, 6, 8, …) and first-mode coordinates
 //! (Figs. 7, 9, 10, …), W-ANN and ANN overlaid where the paper compares them.
 
+use flexarm::sim::output::{write_atomic, Trajectory};
+use image::ImageEncoder as _;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::collections::BTreeMap;
@@ -17,35 +19,39 @@ const COLOURS: [RGBColor; 4] = [
     RGBColor(80, 80, 80),
 ];
 
-/// Columns of one trajectory.csv, by name.
-pub struct Trajectory {
+/// Columns of one trajectory, by name, as the figures read them.
+pub struct Columns {
     columns: BTreeMap<String, Vec<f64>>,
 }
 
-impl Trajectory {
-    /// Parses trajectory.csv text.
-    pub fn parse(csv: &str) -> Trajectory {
-        let mut lines = csv.lines();
-        let header: Vec<String> = lines
-            .next()
-            .unwrap_or_default()
-            .split(',')
-            .map(String::from)
+impl From<&Trajectory> for Columns {
+    fn from(tr: &Trajectory) -> Self {
+        let columns = tr
+            .columns()
+            .iter()
+            .map(|name| {
+                let values = tr.column(name).map(Iterator::collect).unwrap_or_default();
+                (name.clone(), values)
+            })
             .collect();
-        let mut cols: Vec<Vec<f64>> = vec![Vec::new(); header.len()];
-        for l in lines {
-            for (c, v) in cols.iter_mut().zip(l.split(',')) {
-                c.push(v.parse().unwrap_or(f64::NAN));
-            }
-        }
-        Trajectory {
-            columns: header.into_iter().zip(cols).collect(),
-        }
+        Columns { columns }
     }
+}
 
+impl Columns {
     fn get(&self, name: &str) -> &[f64] {
         self.columns.get(name).map_or(&[], |v| v.as_slice())
     }
+}
+
+/// A figure that could not be drawn or written.
+#[derive(Debug, thiserror::Error)]
+#[error("{path}: {message}")]
+pub struct PlotError {
+    /// The figure's file.
+    pub path: String,
+    /// What failed.
+    pub message: String,
 }
 
 /// One line of a panel: legend label and values against t.
@@ -146,16 +152,34 @@ where
     root.present().map_err(err)
 }
 
-fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), String> {
+/// Draws the figure as SVG and PNG into `dir`, each file written atomically.
+fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), PlotError> {
     register_font();
-    let svg = dir.join(format!("{name}.svg"));
-    let png = dir.join(format!("{name}.png"));
+    let svg_path = dir.join(format!("{name}.svg"));
+    let png_path = dir.join(format!("{name}.png"));
+    let failed = |path: &Path| {
+        let path = path.display().to_string();
+        move |message: String| PlotError { path, message }
+    };
+    let mut svg = String::new();
     {
-        let area = SVGBackend::new(&svg, SIZE).into_drawing_area();
-        draw(&area, caption, panels)?;
+        let area = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        draw(&area, caption, panels).map_err(failed(&svg_path))?;
     }
-    let area = BitMapBackend::new(&png, SIZE).into_drawing_area();
-    draw(&area, caption, panels)
+    let mut pixels = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
+    {
+        let area = BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area();
+        draw(&area, caption, panels).map_err(failed(&png_path))?;
+    }
+    let mut png = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut png)
+        .write_image(&pixels, SIZE.0, SIZE.1, image::ColorType::Rgb8)
+        .map_err(|e| failed(&png_path)(e.to_string()))?;
+    let written = |path: &Path, r: Result<(), flexarm::sim::engine::SimError>| {
+        r.map_err(|e| failed(path)(e.to_string()))
+    };
+    written(&svg_path, write_atomic(&svg_path, svg.as_bytes()))?;
+    written(&png_path, write_atomic(&png_path, &png))
 }
 
 /// Draws every figure of one profile into `dir` from its runs' trajectories (run name →
@@ -163,9 +187,12 @@ fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), S
 pub fn profile_figures(
     dir: &Path,
     profile: &str,
-    runs: &BTreeMap<String, (Trajectory, f64)>,
-) -> Result<Vec<String>, String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    runs: &BTreeMap<String, (Columns, f64)>,
+) -> Result<Vec<String>, PlotError> {
+    std::fs::create_dir_all(dir).map_err(|e| PlotError {
+        path: dir.display().to_string(),
+        message: e.to_string(),
+    })?;
     let mut written = Vec::new();
     let run = |name: &str| runs.get(name);
     // Fig. 3: payload estimate.
@@ -265,7 +292,7 @@ pub fn profile_figures(
         ),
     ];
     for (tag, caption, names) in groups {
-        let present: Vec<(&str, &Trajectory)> = names
+        let present: Vec<(&str, &Columns)> = names
             .iter()
             .filter_map(|n| run(n).map(|(t, _)| (*n, t)))
             .collect();

@@ -1,20 +1,21 @@
-//! The joint-space (reduced) model of MODEL.md §3 and the singular-perturbation pieces of the
-//! paper's eqs. 4–11 and 43, computed exactly from the generated M and ∂M/∂ζ.
+//! The joint-space (reduced) model of docs/model.md §3 and the singular-perturbation pieces of
+//! the paper's eqs. 4–11 and 43, computed exactly from the generated M and ∂M/∂ζ.
 //!
 //! With zero momentum the base velocities are `v_b = −M_bb⁻¹ M_bν ν̇`, which leaves the
 //! Lagrangian ½ν̇ᵀM*ν̇ − V with `M* = M_νν − M_νb M_bb⁻¹ M_bν` (the paper's eq. 2); `H*` is its
-//! Christoffel matrix, from exact partial derivatives of M* (no finite differences).
+//! Christoffel matrix, from exact partial derivatives of M* (no finite differences). On a
+//! fixed base there is nothing to eliminate: M* = M, H* = H.
 
+use super::plant::{combine, PlantError, PlantWorkspace};
 use crate::model::GeneratedModel;
-use crate::plant::{combine, PlantError, PlantWorkspace};
 use nalgebra::{Cholesky, SMatrix, SVector};
 use std::marker::PhantomData;
 
-/// Number of base coordinates (x0, y0, θ0) eliminated by the reduction.
-pub const BASE: usize = 3;
+/// Base coordinates (x0, y0, θ0) a free-floating model's reduction eliminates.
+const FREE_BASE: usize = 3;
 
-/// The reduced model of a free-floating model `M` with `N = 3 + NV` coordinates, `NV = NR + NF`
-/// (NR joint angles, NF modal coordinates), at a given payload mass.
+/// The reduced model of model `M` with `N = BASE + NV` coordinates, `NV = NR + NF` (NR joint
+/// angles, NF modal coordinates), at a given payload mass.
 #[derive(Clone, Debug)]
 pub struct JointSpaceModel<M, const N: usize, const NV: usize, const NR: usize, const NF: usize> {
     /// Payload mass the model is evaluated at (kg): the true one in a plant, an estimate in a controller.
@@ -107,20 +108,12 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
     /// (a programming error, fixed at compile time by the caller's choice of N, NV, NR, NF).
     pub fn new(payload: f64) -> Self {
         assert!(
-            M::FREE_FLOATING,
-            "the joint-space model eliminates a free-floating base"
+            N == M::BASE + NV && NV == NR + NF && NR == M::JOINTS && NF == M::MODES,
+            "dimensions: N = BASE + NV, NV = NR + NF"
         );
         assert!(
-            N == BASE + NV && NV == NR + NF,
-            "dimensions: N = 3 + NV, NV = NR + NF"
-        );
-        assert!(
-            (0..NR).all(|i| M::STIFFNESS[BASE + i] == 0.0),
-            "joint angles come first in ν"
-        );
-        assert!(
-            (0..NF).all(|i| M::STIFFNESS[BASE + NR + i] > 0.0),
-            "modal coordinates follow the joints"
+            M::BASE == if M::FREE_FLOATING { FREE_BASE } else { 0 },
+            "a free-floating base has x0, y0, θ0; a fixed one none"
         );
         JointSpaceModel {
             payload,
@@ -131,7 +124,7 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
     /// Full state ζ for ν with the base at the origin (M* does not depend on the base pose).
     fn zeta(nu: &[f64; NV]) -> [f64; N] {
         let mut z = [0.0; N];
-        z[BASE..].copy_from_slice(nu);
+        z[M::BASE..].copy_from_slice(nu);
         z
     }
 
@@ -146,18 +139,30 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         M::mass_matrix(&zeta, &trig, &mut ws.plant.m0, &mut ws.plant.cm);
         M::mass_matrix_partials(&zeta, &trig, &mut ws.dm0, &mut ws.dcm);
         let m = combine(&ws.plant.m0, &ws.plant.cm, self.payload);
-        let mbb: SMatrix<f64, BASE, BASE> = m.fixed_view::<BASE, BASE>(0, 0).into_owned();
-        let mbv: SMatrix<f64, BASE, NV> = m.fixed_view::<BASE, NV>(0, BASE).into_owned();
-        let mvv: SMatrix<f64, NV, NV> = m.fixed_view::<NV, NV>(BASE, BASE).into_owned();
+        let mut partials = [SMatrix::<f64, NV, NV>::zeros(); NV];
+        if M::BASE == 0 {
+            for (k, dk) in partials.iter_mut().enumerate() {
+                *dk = combine(&ws.dm0[k], &ws.dcm[k], self.payload)
+                    .fixed_view::<NV, NV>(0, 0)
+                    .into_owned();
+            }
+            return Ok((
+                symmetrised(m.fixed_view::<NV, NV>(0, 0).into_owned()),
+                partials,
+            ));
+        }
+        const B: usize = FREE_BASE;
+        let mbb: SMatrix<f64, B, B> = m.fixed_view::<B, B>(0, 0).into_owned();
+        let mbv: SMatrix<f64, B, NV> = m.fixed_view::<B, NV>(0, B).into_owned();
+        let mvv: SMatrix<f64, NV, NV> = m.fixed_view::<NV, NV>(B, B).into_owned();
         let chol = Cholesky::new(mbb).ok_or(PlantError::SingularMassMatrix)?;
         let x = chol.solve(&mbv);
         let mstar = mvv - mbv.transpose() * x;
-        let mut partials = [SMatrix::<f64, NV, NV>::zeros(); NV];
         for (k, dk) in partials.iter_mut().enumerate() {
-            let d = combine(&ws.dm0[BASE + k], &ws.dcm[BASE + k], self.payload);
-            let dbb: SMatrix<f64, BASE, BASE> = d.fixed_view::<BASE, BASE>(0, 0).into_owned();
-            let dbv: SMatrix<f64, BASE, NV> = d.fixed_view::<BASE, NV>(0, BASE).into_owned();
-            let dvv: SMatrix<f64, NV, NV> = d.fixed_view::<NV, NV>(BASE, BASE).into_owned();
+            let d = combine(&ws.dm0[B + k], &ws.dcm[B + k], self.payload);
+            let dbb: SMatrix<f64, B, B> = d.fixed_view::<B, B>(0, 0).into_owned();
+            let dbv: SMatrix<f64, B, NV> = d.fixed_view::<B, NV>(0, B).into_owned();
+            let dvv: SMatrix<f64, NV, NV> = d.fixed_view::<NV, NV>(B, B).into_owned();
             let cross = dbv.transpose() * x;
             *dk = dvv - cross - cross.transpose() + x.transpose() * dbb * x;
         }
@@ -208,7 +213,7 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         let x = chol.solve(&mfr);
         let mut modal = SVector::<f64, NF>::zeros();
         for i in 0..NF {
-            modal[i] = hv[NR + i] + M::STIFFNESS[BASE + NR + i] * nu[NR + i];
+            modal[i] = hv[NR + i] + M::STIFFNESS[M::BASE + NR + i] * nu[NR + i];
         }
         let y = chol.solve(&modal);
         let hr: SVector<f64, NR> = hv.fixed_rows::<NR>(0).into_owned();
@@ -232,7 +237,7 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         // L⁻¹ K L⁻ᵀ with K diagonal.
         let mut a = nalgebra::DMatrix::from_fn(NF, NF, |i, j| {
             if i == j {
-                M::STIFFNESS[BASE + NR + i]
+                M::STIFFNESS[M::BASE + NR + i]
             } else {
                 0.0
             }
@@ -254,63 +259,6 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         Ok(std::array::from_fn(|i| w[i]))
     }
 
-    /// The elastic modes driven by the joint accelerations, at θ and q = q̇ = 0, with a joint
-    /// offset ρ integrated from them: x = [q; q̇; ρ; ρ̇], u = ρ̈, where the rows of M* give
-    /// q̈ = −M*_ff⁻¹ (K q + M*_fr θ̈) once the joints follow their reference. NA = 2·NF + 2·NR.
-    /// Also returns F = (K − Ω² M*_ff)⁻¹ M*_fr: under joint accelerations θ̈ oscillating at Ω
-    /// the modes' steady forced response is q = −F θ̈.
-    #[allow(clippy::type_complexity)]
-    pub fn modal_reference_system<const NA: usize>(
-        &self,
-        ws: &mut JointSpaceWorkspace<N>,
-        theta: &[f64; NR],
-        omega: f64,
-    ) -> Result<
-        (
-            SMatrix<f64, NA, NA>,
-            SMatrix<f64, NA, NR>,
-            SMatrix<f64, NF, NR>,
-        ),
-        PlantError,
-    > {
-        assert_eq!(NA, 2 * (NF + NR), "augmented modal state size");
-        let mut nu = [0.0; NV];
-        nu[..NR].copy_from_slice(theta);
-        let m = self.mass(ws, &nu)?;
-        let mff: SMatrix<f64, NF, NF> = m.fixed_view::<NF, NF>(NR, NR).into_owned();
-        let mfr: SMatrix<f64, NF, NR> = m.fixed_view::<NF, NR>(NR, 0).into_owned();
-        let chol = Cholesky::new(mff).ok_or(PlantError::SingularMassMatrix)?;
-        let k = SMatrix::<f64, NF, NF>::from_fn(|i, j| {
-            if i == j {
-                M::STIFFNESS[BASE + NR + i]
-            } else {
-                0.0
-            }
-        });
-        let stiffness = -chol.solve(&k);
-        let coupling = -chol.solve(&mfr);
-        // Positive definite while Ω is below the lowest held-joint mode.
-        let forced = Cholesky::new(k - mff * (omega * omega))
-            .ok_or(PlantError::SingularMassMatrix)?
-            .solve(&mfr);
-        let mut a = SMatrix::<f64, NA, NA>::zeros();
-        let mut b = SMatrix::<f64, NA, NR>::zeros();
-        for i in 0..NF {
-            a[(i, NF + i)] = 1.0;
-            for j in 0..NF {
-                a[(NF + i, j)] = stiffness[(i, j)];
-            }
-            for j in 0..NR {
-                b[(NF + i, j)] = coupling[(i, j)];
-            }
-        }
-        for i in 0..NR {
-            a[(2 * NF + i, 2 * NF + NR + i)] = 1.0;
-            b[(2 * NF + NR + i, i)] = 1.0;
-        }
-        Ok((a, b, forced))
-    }
-
     /// The slow and fast subsystems at joint angles θ and rates θ̇ (q = q̇ = 0).
     pub fn singular_perturbation(
         &self,
@@ -321,37 +269,28 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         // Only the partial derivatives H̄rr and H̄fr need at q = q̇ = 0 are formed: ∂M*/∂θk in
         // full and the rr block of ∂M*/∂q (half the work of all of H*).
         let mut zeta = [0.0; N];
-        zeta[BASE..BASE + NR].copy_from_slice(theta);
+        zeta[M::BASE..M::BASE + NR].copy_from_slice(theta);
         let trig = M::trig(&zeta);
         M::mass_matrix(&zeta, &trig, &mut ws.plant.m0, &mut ws.plant.cm);
         M::mass_matrix_partials(&zeta, &trig, &mut ws.dm0, &mut ws.dcm);
         let full = combine(&ws.plant.m0, &ws.plant.cm, self.payload);
-        let mbb: SMatrix<f64, BASE, BASE> = full.fixed_view::<BASE, BASE>(0, 0).into_owned();
-        let mbv: SMatrix<f64, BASE, NV> = full.fixed_view::<BASE, NV>(0, BASE).into_owned();
-        let mvv: SMatrix<f64, NV, NV> = full.fixed_view::<NV, NV>(BASE, BASE).into_owned();
-        let x = Cholesky::new(mbb)
-            .ok_or(PlantError::SingularMassMatrix)?
-            .solve(&mbv);
-        let m = symmetrised(mvv - mbv.transpose() * x);
-        let xr: SMatrix<f64, BASE, NR> = x.fixed_view::<BASE, NR>(0, 0).into_owned();
         let mut d_joint = [SMatrix::<f64, NV, NV>::zeros(); NR];
-        for (k, dk) in d_joint.iter_mut().enumerate() {
-            let d = combine(&ws.dm0[BASE + k], &ws.dcm[BASE + k], self.payload);
-            let dbb: SMatrix<f64, BASE, BASE> = d.fixed_view::<BASE, BASE>(0, 0).into_owned();
-            let dbv: SMatrix<f64, BASE, NV> = d.fixed_view::<BASE, NV>(0, BASE).into_owned();
-            let cross = dbv.transpose() * x;
-            *dk = d.fixed_view::<NV, NV>(BASE, BASE) - cross - cross.transpose()
-                + x.transpose() * dbb * x;
-        }
         let mut d_modal_rr = [SMatrix::<f64, NR, NR>::zeros(); NF];
-        for (i, di) in d_modal_rr.iter_mut().enumerate() {
-            let d = combine(&ws.dm0[BASE + NR + i], &ws.dcm[BASE + NR + i], self.payload);
-            let dbb: SMatrix<f64, BASE, BASE> = d.fixed_view::<BASE, BASE>(0, 0).into_owned();
-            let dbr: SMatrix<f64, BASE, NR> = d.fixed_view::<BASE, NR>(0, BASE).into_owned();
-            let cross = dbr.transpose() * xr;
-            *di = d.fixed_view::<NR, NR>(BASE, BASE) - cross - cross.transpose()
-                + xr.transpose() * dbb * xr;
-        }
+        let m = if M::BASE == 0 {
+            for (k, dk) in d_joint.iter_mut().enumerate() {
+                *dk = combine(&ws.dm0[k], &ws.dcm[k], self.payload)
+                    .fixed_view::<NV, NV>(0, 0)
+                    .into_owned();
+            }
+            for (i, di) in d_modal_rr.iter_mut().enumerate() {
+                *di = combine(&ws.dm0[NR + i], &ws.dcm[NR + i], self.payload)
+                    .fixed_view::<NR, NR>(0, 0)
+                    .into_owned();
+            }
+            symmetrised(full.fixed_view::<NV, NV>(0, 0).into_owned())
+        } else {
+            self.eliminate_base(ws, &full, &mut d_joint, &mut d_modal_rr)?
+        };
         let mut h = SMatrix::<f64, NV, NR>::zeros();
         for i in 0..NV {
             for j in 0..NR {
@@ -371,12 +310,12 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
             .ok_or(PlantError::SingularMassMatrix)?
             .inverse();
         let k_min = (0..NF)
-            .map(|i| M::STIFFNESS[BASE + NR + i])
+            .map(|i| M::STIFFNESS[M::BASE + NR + i])
             .fold(f64::INFINITY, f64::min);
         let mu = 1.0 / k_min.sqrt();
         let k_tilde = SMatrix::<f64, NF, NF>::from_fn(|i, j| {
             if i == j {
-                mu * mu * M::STIFFNESS[BASE + NR + i]
+                mu * mu * M::STIFFNESS[M::BASE + NR + i]
             } else {
                 0.0
             }
@@ -392,6 +331,47 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
             n_fr: n.fixed_view::<NF, NR>(NR, 0).into_owned(),
             n_ff: n.fixed_view::<NF, NF>(NR, NR).into_owned(),
         })
+    }
+}
+
+impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, const NF: usize>
+    JointSpaceModel<M, N, NV, NR, NF>
+{
+    /// M* of a free-floating model at q = 0 and the pieces of ∂M*/∂ν that H̄rr, H̄fr need:
+    /// ∂M*/∂θk in full and the rr block of ∂M*/∂q.
+    fn eliminate_base(
+        &self,
+        ws: &JointSpaceWorkspace<N>,
+        full: &SMatrix<f64, N, N>,
+        d_joint: &mut [SMatrix<f64, NV, NV>; NR],
+        d_modal_rr: &mut [SMatrix<f64, NR, NR>; NF],
+    ) -> Result<SMatrix<f64, NV, NV>, PlantError> {
+        const B: usize = FREE_BASE;
+        let mbb: SMatrix<f64, B, B> = full.fixed_view::<B, B>(0, 0).into_owned();
+        let mbv: SMatrix<f64, B, NV> = full.fixed_view::<B, NV>(0, B).into_owned();
+        let mvv: SMatrix<f64, NV, NV> = full.fixed_view::<NV, NV>(B, B).into_owned();
+        let x = Cholesky::new(mbb)
+            .ok_or(PlantError::SingularMassMatrix)?
+            .solve(&mbv);
+        let m = symmetrised(mvv - mbv.transpose() * x);
+        let xr: SMatrix<f64, B, NR> = x.fixed_view::<B, NR>(0, 0).into_owned();
+        for (k, dk) in d_joint.iter_mut().enumerate() {
+            let d = combine(&ws.dm0[B + k], &ws.dcm[B + k], self.payload);
+            let dbb: SMatrix<f64, B, B> = d.fixed_view::<B, B>(0, 0).into_owned();
+            let dbv: SMatrix<f64, B, NV> = d.fixed_view::<B, NV>(0, B).into_owned();
+            let cross = dbv.transpose() * x;
+            *dk =
+                d.fixed_view::<NV, NV>(B, B) - cross - cross.transpose() + x.transpose() * dbb * x;
+        }
+        for (i, di) in d_modal_rr.iter_mut().enumerate() {
+            let d = combine(&ws.dm0[B + NR + i], &ws.dcm[B + NR + i], self.payload);
+            let dbb: SMatrix<f64, B, B> = d.fixed_view::<B, B>(0, 0).into_owned();
+            let dbr: SMatrix<f64, B, NR> = d.fixed_view::<B, NR>(0, B).into_owned();
+            let cross = dbr.transpose() * xr;
+            *di = d.fixed_view::<NR, NR>(B, B) - cross - cross.transpose()
+                + xr.transpose() * dbb * xr;
+        }
+        Ok(m)
     }
 }
 

@@ -282,6 +282,13 @@ impl<const N: usize> TdParamSet<N> {
     }
 }
 
+/// Default TD settings for `joints` joints: the paper's joint-1 cascade on joint 1 and its
+/// joint-2 cascade on every further joint (the paper gives values for two joints only).
+pub fn paper_defaults(joints: usize) -> Vec<CascadeParams> {
+    let paper = TdParamSet::<2>::paper();
+    (0..joints).map(|i| paper.signals()[i.min(1)]).collect()
+}
+
 impl TdParamSet<2> {
     /// The paper's values (§IV, read r_{stage,joint}): stage 1 r = 3200, h0 = 0.04 on both
     /// joints; stage 2 r = 1500, h0 = 0.03 (joint 1) and r = 2000, h0 = 0.04 (joint 2).

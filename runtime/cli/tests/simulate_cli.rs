@@ -141,7 +141,10 @@ fn wrong_number_of_torques() {
 fn unknown_model() {
     rejected(
         &GOOD.replace("shen2023", "shen2099"),
-        &["model", "allowed: shen2023"],
+        &[
+            "model",
+            "registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
+        ],
     );
 }
 
@@ -204,7 +207,7 @@ fn diverging_run_fails_without_writing() {
 fn closed_loop_scenario_through_the_binary() {
     let dir = tempfile::tempdir().expect("temp dir");
     let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper/w-ann-dm5.toml"),
     )
     .expect("paper scenario")
     .replace("duration = 10.0", "duration = 0.2");
@@ -224,7 +227,7 @@ fn closed_loop_scenario_through_the_binary() {
 #[test]
 fn open_loop_input_and_controller_are_exclusive() {
     let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper/w-ann-dm5.toml"),
     )
     .expect("paper scenario");
     rejected(
@@ -236,7 +239,7 @@ fn open_loop_input_and_controller_are_exclusive() {
 #[test]
 fn td_filter_factor_below_the_sample_period_is_rejected() {
     let text = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml"),
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/paper/w-ann-dm5.toml"),
     )
     .expect("paper scenario")
     .replace("control_rate = 2500.0", "control_rate = 20.0")

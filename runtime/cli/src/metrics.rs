@@ -1,0 +1,204 @@
+//! The figures of one closed-loop run that the paper's claims are judged by, read from the
+//! typed trajectory (any joint count; the paper's model has two).
+
+use flexarm::sim::output::Trajectory;
+use serde::Serialize;
+
+/// Tolerance of "settled": |e| ≤ 0.01 rad (tracking).
+pub const TRACK_TOLERANCE: f64 = 0.01;
+/// Relative tolerance of a settled payload estimate: |m̂ − m| ≤ 2 % of m.
+pub const MASS_TOLERANCE: f64 = 0.02;
+
+/// The figures of one run (keys are a stable interface of summary.json).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RunMetrics {
+    /// First time from which |m̂ − m| ≤ 2 % of m to the end (None: never).
+    pub mass_settle_s: Option<f64>,
+    /// (max m̂ − m)/m, 0 if m̂ never exceeds m.
+    pub mass_overshoot: f64,
+    /// Per joint, first time from which |e| ≤ 0.01 rad to the end.
+    pub track_settle_s: Vec<Option<f64>>,
+    /// Per joint, RMS of e over the run (rad).
+    pub rms_error: Vec<f64>,
+    /// Per joint, max |e| over the last 2 s (rad).
+    pub max_abs_error_last_2s: Vec<f64>,
+    /// Per flexible link, max |first modal coordinate| after 2 s (m): q11, q21, …
+    pub max_abs_mode1_after_2s: Vec<f64>,
+    /// Per flexible link, RMS of the first modal coordinate after 2 s (m).
+    pub rms_mode1_after_2s: Vec<f64>,
+    /// Per joint, RMS of the applied torque (N·m).
+    pub rms_tau: Vec<f64>,
+    /// Wall-clock time of the run (s).
+    pub wall_s: f64,
+    /// RMS of the network's error f − f̂ (all joints) before and after 2.5 s (N·m), for the
+    /// report's claim 4; not part of summary.json.
+    #[serde(skip)]
+    pub network_error_rms: [f64; 2],
+}
+
+impl RunMetrics {
+    /// The slowest joint's settling time (∞ if one never settles).
+    pub fn worst_track_settle(&self) -> f64 {
+        self.track_settle_s
+            .iter()
+            .map(|t| t.unwrap_or(f64::INFINITY))
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Why a trajectory has no metrics.
+#[derive(Debug, PartialEq, thiserror::Error)]
+pub enum MetricsError {
+    /// A column the metrics need is missing (an open-loop trajectory).
+    #[error("trajectory has no column {0}")]
+    MissingColumn(String),
+    /// No rows.
+    #[error("trajectory has no rows")]
+    Empty,
+}
+
+fn column(tr: &Trajectory, name: &str) -> Result<Vec<f64>, MetricsError> {
+    tr.column(name)
+        .map(Iterator::collect)
+        .ok_or_else(|| MetricsError::MissingColumn(name.into()))
+}
+
+/// The metrics of a closed-loop trajectory with true payload `m`.
+pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, MetricsError> {
+    let t = column(tr, "t")?;
+    if t.is_empty() {
+        return Err(MetricsError::Empty);
+    }
+    let joints = (1..)
+        .take_while(|j| tr.columns().iter().any(|c| *c == format!("e{j}")))
+        .count()
+        .max(1);
+    let per_joint = |prefix: &str| -> Result<Vec<Vec<f64>>, MetricsError> {
+        (1..=joints)
+            .map(|j| column(tr, &format!("{prefix}{j}")))
+            .collect()
+    };
+    let e = per_joint("e")?;
+    let tau = per_joint("tau")?;
+    let f = per_joint("f")?;
+    let f_hat = per_joint("f_hat")?;
+    let m_hat = column(tr, "m_hat")?;
+    let modes: Vec<Vec<f64>> = (1..=joints)
+        .filter_map(|l| tr.column(&format!("q{l}1")).map(Iterator::collect))
+        .collect();
+    let t_end = t[t.len() - 1];
+    let settle = |ok: &dyn Fn(usize) -> bool| -> Option<f64> {
+        let mut since = None;
+        for (i, &ti) in t.iter().enumerate() {
+            if ok(i) {
+                since.get_or_insert(ti);
+            } else {
+                since = None;
+            }
+        }
+        since
+    };
+    let rms = |c: &[f64], from: f64| {
+        let v: Vec<f64> = t
+            .iter()
+            .zip(c)
+            .filter(|(ti, _)| **ti >= from)
+            .map(|(_, x)| *x)
+            .collect();
+        (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt()
+    };
+    let max_abs = |c: &[f64], from: f64| {
+        t.iter()
+            .zip(c)
+            .filter(|(ti, _)| **ti >= from)
+            .fold(0.0f64, |a, (_, x)| a.max(x.abs()))
+    };
+    let max_m = m_hat.iter().fold(f64::NEG_INFINITY, |a, x| a.max(*x));
+    let net = |before: bool| {
+        let v: Vec<f64> = (0..t.len())
+            .filter(|&i| (t[i] < 2.5) == before)
+            .map(|i| (0..joints).map(|j| (f[j][i] - f_hat[j][i]).powi(2)).sum())
+            .collect();
+        (v.iter().sum::<f64>() / v.len().max(1) as f64).sqrt()
+    };
+    Ok(RunMetrics {
+        mass_settle_s: settle(&|i| (m_hat[i] - m).abs() <= MASS_TOLERANCE * m),
+        mass_overshoot: ((max_m - m) / m).max(0.0),
+        track_settle_s: e
+            .iter()
+            .map(|ej| settle(&|i| ej[i].abs() <= TRACK_TOLERANCE))
+            .collect(),
+        rms_error: e.iter().map(|ej| rms(ej, 0.0)).collect(),
+        max_abs_error_last_2s: e.iter().map(|ej| max_abs(ej, t_end - 2.0)).collect(),
+        max_abs_mode1_after_2s: modes.iter().map(|q| max_abs(q, 2.0)).collect(),
+        rms_mode1_after_2s: modes.iter().map(|q| rms(q, 2.0)).collect(),
+        rms_tau: tau.iter().map(|tj| rms(tj, 0.0)).collect(),
+        wall_s,
+        network_error_rms: [net(true), net(false)],
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A trajectory with the metric columns only.
+    fn trajectory(rows: &[[f64; 12]]) -> Trajectory {
+        let names = [
+            "e1", "e2", "m_hat", "q11", "q21", "tau1", "tau2", "f1", "f2", "f_hat1", "f_hat2",
+        ];
+        let mut tr = Trajectory::with_columns(
+            std::iter::once("t")
+                .chain(names)
+                .map(String::from)
+                .collect(),
+        );
+        for r in rows {
+            tr.push(r);
+        }
+        tr
+    }
+
+    #[test]
+    fn settling_is_from_the_last_entry_into_the_band() {
+        let tr = trajectory(&[
+            [0.0, -1.0, 0.5, 1.0, 0.0, 0.0, 1.0, 1.0, 3.0, 0.0, 0.0, 0.0],
+            [
+                1.0, 0.005, 0.02, 5.95, 0.0, 0.0, 1.0, 1.0, 3.0, 0.0, 0.0, 0.0,
+            ],
+            [
+                2.0, 0.02, 0.001, 6.3, 0.0, 0.0, 1.0, 1.0, 3.0, 0.0, 0.0, 0.0,
+            ],
+            [
+                3.0, 0.001, 0.001, 6.05, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0,
+            ],
+            [
+                4.0, 0.001, 0.001, 6.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 0.0,
+            ],
+        ]);
+        let m = metrics(&tr, 6.0, 0.0).expect("metrics");
+        assert_eq!(m.track_settle_s, [Some(3.0), Some(2.0)]);
+        assert_eq!(m.mass_settle_s, Some(3.0));
+        assert!((m.mass_overshoot - 0.05).abs() < 1e-12);
+        assert_eq!(m.max_abs_error_last_2s, [0.02, 0.001]);
+        assert_eq!(m.network_error_rms, [3.0, 0.0]);
+        let never = metrics(
+            &trajectory(&[[0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]),
+            6.0,
+            0.0,
+        )
+        .expect("metrics");
+        assert_eq!(never.mass_settle_s, None);
+        assert_eq!(never.track_settle_s, [None, None]);
+    }
+
+    #[test]
+    fn missing_columns_are_an_error() {
+        let mut tr = Trajectory::with_columns(vec!["t".into(), "e1".into()]);
+        tr.push(&[0.0, 1.0]);
+        assert_eq!(
+            metrics(&tr, 6.0, 0.0),
+            Err(MetricsError::MissingColumn("tau1".into()))
+        );
+    }
+}

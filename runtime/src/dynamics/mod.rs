@@ -1,0 +1,4 @@
+//! The full plant and its joint-space reduction, on a generated model.
+
+pub mod joint_space;
+pub mod plant;

@@ -1,0 +1,441 @@
+//! Scenario files (`scenarios/**/*.toml`): which model, the true plant, timing, integrator,
+//! initial state, and either an open-loop torque input or a controller with its desired path.
+//! Unknown keys and out-of-range values are errors naming the file, line and field; a
+//! scenario becomes a plain [`RunConfig`] once checked against the model it names.
+
+mod controller;
+mod schema;
+
+use crate::dynamics::plant::Disturbance;
+use crate::input::{number, InputError, Source};
+use crate::model::Shape;
+use crate::numerics::integrator::Method;
+use crate::sim::engine::{Control, RunConfig, MAX_ABS_COORDINATE};
+use crate::sim::open_loop::Input;
+use schema::{RawController, RawDisturbance, RawInitial, RawInput, RawIntegrator, RawScenario};
+use std::path::{Path, PathBuf};
+
+pub use crate::control::path::RawPath;
+
+/// Longest simulated duration accepted (s).
+pub const MAX_DURATION: f64 = 1.0e5;
+/// Highest control rate accepted (Hz).
+pub const MAX_RATE: f64 = 1.0e6;
+/// Most control samples in one run (about 10 h of simulation on this machine at 10 kHz).
+pub const MAX_SAMPLES: usize = 1_000_000_000;
+/// Most trajectory rows in one run (the trajectory is held in memory).
+pub const MAX_ROWS: usize = 2_000_000;
+
+/// A validated scenario; its sizes are checked against the model by [`Scenario::run_config`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scenario {
+    /// File it was read from.
+    pub file: String,
+    /// File text, for locating fields in later errors.
+    pub text: String,
+    /// One-line description.
+    pub description: String,
+    /// Model name (`shen2023`, …).
+    pub model: String,
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Control (sample) rate (Hz): inputs are held between samples.
+    pub control_rate: f64,
+    /// Samples between output rows.
+    pub output_every: usize,
+    /// Number of control samples in the run.
+    pub samples: usize,
+    /// True payload mass (kg).
+    pub payload: f64,
+    /// Modal damping ratios, one per modal coordinate (empty: undamped).
+    pub damping: Vec<f64>,
+    /// Joint disturbance ξ.
+    pub disturbance: Disturbance,
+    /// Integrator.
+    pub method: Method,
+    /// Initial ζ (empty: zero).
+    pub zeta: Vec<f64>,
+    /// Initial ζ̇ (empty: zero).
+    pub zeta_dot: Vec<f64>,
+    /// Replace the base velocities so that the initial momentum is zero.
+    pub zero_momentum: bool,
+    /// Torque input (open loop; absent when a controller is present).
+    pub input: Input,
+    controller: Option<RawController>,
+    path: Option<RawPath>,
+}
+
+/// The sample counts of a run: duration, rates and how many samples and rows they give.
+struct Timing {
+    duration: f64,
+    control_rate: f64,
+    output_every: usize,
+    samples: usize,
+}
+
+impl Scenario {
+    /// Reads and validates a scenario file.
+    pub fn from_file(path: &Path) -> Result<Scenario, InputError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| InputError {
+            file: file.clone(),
+            line: None,
+            field: "<file>".into(),
+            message: format!("cannot read: {e}"),
+        })?;
+        Scenario::from_str(&text, &file)
+    }
+
+    /// Parses and validates scenario text; `file` names it in errors.
+    pub fn from_str(text: &str, file: &str) -> Result<Scenario, InputError> {
+        let src = Source { file, text };
+        let raw: RawScenario = src.parse()?;
+        let timing = timing(&src, &raw)?;
+        let (payload, damping, disturbance) = plant(&src, &raw)?;
+        let method = integrator(&src, &raw.integrator)?;
+        let initial = raw.initial.unwrap_or(RawInitial {
+            zeta: None,
+            zeta_dot: None,
+            zero_momentum: None,
+        });
+        let zeta = initial.zeta.unwrap_or_default();
+        let zeta_dot = initial.zeta_dot.unwrap_or_default();
+        for (name, v) in [("initial.zeta", &zeta), ("initial.zeta_dot", &zeta_dot)] {
+            for (i, &x) in v.iter().enumerate() {
+                let field = format!("{name}[{i}]");
+                if finite(&src, &field, x)?.abs() > MAX_ABS_COORDINATE {
+                    return Err(src.error(
+                        &field,
+                        format!(
+                            "must be within ±{MAX_ABS_COORDINATE:e} (the range of the generated sin/cos), got {x:e}"
+                        ),
+                    ));
+                }
+            }
+        }
+        if raw.controller.is_some() && raw.input.is_some() {
+            return Err(src.error(
+                "input",
+                "a scenario has either an open-loop [input] or a [controller], not both",
+            ));
+        }
+        if raw.controller.is_none() && raw.path.is_some() {
+            return Err(src.error(
+                "path",
+                "the desired path is followed by a [controller]; an open-loop scenario has none",
+            ));
+        }
+        let input = input(
+            &src,
+            raw.input.unwrap_or(RawInput::Zero),
+            timing.control_rate,
+        )?;
+        Ok(Scenario {
+            file: file.to_string(),
+            text: text.to_string(),
+            description: raw.description.unwrap_or_default(),
+            model: raw.model,
+            duration: timing.duration,
+            control_rate: timing.control_rate,
+            output_every: timing.output_every,
+            samples: timing.samples,
+            payload,
+            damping,
+            disturbance,
+            method,
+            zeta,
+            zeta_dot,
+            zero_momentum: initial.zero_momentum.unwrap_or(false),
+            input,
+            controller: raw.controller,
+            path: raw.path,
+        })
+    }
+
+    /// An error about `field` of this scenario.
+    pub fn error(&self, field: &str, message: impl Into<String>) -> InputError {
+        self.source().error(field, message)
+    }
+
+    fn source(&self) -> Source<'_> {
+        Source {
+            file: &self.file,
+            text: &self.text,
+        }
+    }
+
+    /// Directory relative paths in the scenario are taken from (a path file).
+    fn directory(&self) -> PathBuf {
+        Path::new(&self.file)
+            .parent()
+            .map(Path::to_path_buf)
+            .unwrap_or_default()
+    }
+
+    /// True when the scenario closes the loop with a controller.
+    pub fn is_closed_loop(&self) -> bool {
+        self.controller.is_some()
+    }
+
+    /// The run this scenario describes on a model of the given shape: every size checked,
+    /// the controller's unset fields at their documented defaults.
+    pub fn run_config(&self, shape: &Shape, names: &[&str]) -> Result<RunConfig, InputError> {
+        self.check_model(shape, names)?;
+        let control = match &self.controller {
+            None => Control::OpenLoop(self.input.clone()),
+            Some(c) => Control::Composite(Box::new(controller::settings(self, c, shape)?)),
+        };
+        Ok(RunConfig {
+            label: self.file.clone(),
+            duration: self.duration,
+            control_rate: self.control_rate,
+            output_every: self.output_every,
+            samples: self.samples,
+            payload: self.payload,
+            damping: self.damping.clone(),
+            disturbance: self.disturbance,
+            method: self.method,
+            zeta: self.zeta.clone(),
+            zeta_dot: self.zeta_dot.clone(),
+            zero_momentum: self.zero_momentum,
+            control,
+        })
+    }
+
+    /// Checks the vector lengths against the model's shape (`names`: its coordinates).
+    fn check_model(&self, shape: &Shape, names: &[&str]) -> Result<(), InputError> {
+        let dof = shape.dof;
+        for (field, v) in [
+            ("initial.zeta", &self.zeta),
+            ("initial.zeta_dot", &self.zeta_dot),
+        ] {
+            if !v.is_empty() && v.len() != dof {
+                return Err(self.error(
+                    field,
+                    format!("needs {dof} values ({}), got {}", names.join(", "), v.len()),
+                ));
+            }
+        }
+        if !self.damping.is_empty() && self.damping.len() != shape.modes {
+            return Err(self.error(
+                "plant.damping",
+                format!(
+                    "needs {} damping ratios (one per modal coordinate), got {}",
+                    shape.modes,
+                    self.damping.len()
+                ),
+            ));
+        }
+        if let Some((n, field)) = self.input.joints() {
+            if n != shape.joints {
+                return Err(self.error(
+                    field,
+                    format!("needs {} values (one per joint), got {n}", shape.joints),
+                ));
+            }
+        }
+        if self.zero_momentum && !shape.free_floating {
+            return Err(self.error(
+                "initial.zero_momentum",
+                format!(
+                    "needs a free-floating base; model {} has a fixed one",
+                    self.model
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+fn finite(src: &Source, field: &str, v: f64) -> Result<f64, InputError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(src.error(field, format!("must be a finite number, got {}", number(v))))
+    }
+}
+
+fn in_range(
+    src: &Source,
+    field: &str,
+    v: f64,
+    (lo, hi): (f64, f64),
+    what: &str,
+) -> Result<f64, InputError> {
+    if v.is_finite() && v > lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(src.error(
+            field,
+            format!("must be {what} in ({lo}, {hi}], got {}", number(v)),
+        ))
+    }
+}
+
+/// Duration, rates and the sample and row counts they give.
+fn timing(src: &Source, raw: &RawScenario) -> Result<Timing, InputError> {
+    let duration = in_range(
+        src,
+        "duration",
+        raw.duration,
+        (0.0, MAX_DURATION),
+        "a duration in s",
+    )?;
+    let control_rate = in_range(
+        src,
+        "control_rate",
+        raw.control_rate,
+        (0.0, MAX_RATE),
+        "a rate in Hz",
+    )?;
+    let output_rate = match raw.output_rate {
+        None => 100.0f64.min(control_rate),
+        Some(r) => in_range(
+            src,
+            "output_rate",
+            r,
+            (0.0, control_rate),
+            "a rate in Hz not above control_rate,",
+        )?,
+    };
+    let ratio = control_rate / output_rate;
+    let output_every = ratio.round() as usize;
+    if output_every == 0 || (ratio - output_every as f64).abs() > 1e-9 * ratio {
+        return Err(src.error(
+            "output_rate",
+            format!("must divide control_rate = {control_rate} Hz, got {output_rate}"),
+        ));
+    }
+    let samples_f = duration * control_rate;
+    let samples = samples_f.round() as usize;
+    if samples == 0 || (samples_f - samples as f64).abs() > 1e-6 {
+        return Err(src.error(
+            "duration",
+            format!(
+                "must be a whole number of control periods (1/{control_rate} s), got {duration}"
+            ),
+        ));
+    }
+    if samples_f > MAX_SAMPLES as f64 || duration * output_rate > MAX_ROWS as f64 {
+        return Err(src.error(
+            "duration",
+            format!(
+                "gives {samples} samples and {} output rows; at most {MAX_SAMPLES} samples and {MAX_ROWS} rows (shorten the run or lower the rates)",
+                (duration * output_rate).round()
+            ),
+        ));
+    }
+    Ok(Timing {
+        duration,
+        control_rate,
+        output_every,
+        samples,
+    })
+}
+
+/// Payload, modal damping ratios and disturbance of the true plant.
+fn plant(src: &Source, raw: &RawScenario) -> Result<(f64, Vec<f64>, Disturbance), InputError> {
+    let payload = raw.plant.payload;
+    if !(payload.is_finite() && payload >= 0.0) {
+        return Err(src.error(
+            "plant.payload",
+            format!("must be a finite mass >= 0 kg, got {payload}"),
+        ));
+    }
+    let damping = raw.plant.damping.clone().unwrap_or_default();
+    for (i, &r) in damping.iter().enumerate() {
+        if !(r.is_finite() && (0.0..10.0).contains(&r)) {
+            return Err(src.error(
+                &format!("plant.damping[{i}]"),
+                format!("must be a damping ratio in [0, 10), got {r}"),
+            ));
+        }
+    }
+    let disturbance = match raw.plant.disturbance.unwrap_or(RawDisturbance::None) {
+        RawDisturbance::None => Disturbance::None,
+        RawDisturbance::Paper => Disturbance::Paper,
+    };
+    Ok((payload, damping, disturbance))
+}
+
+fn integrator(src: &Source, raw: &RawIntegrator) -> Result<Method, InputError> {
+    match *raw {
+        RawIntegrator::Rk4 { substeps } => {
+            let s = substeps.unwrap_or(1);
+            if !(1..=10_000).contains(&s) {
+                return Err(src.error(
+                    "integrator.substeps",
+                    format!("must be an integer from 1 to 10000, got {s}"),
+                ));
+            }
+            Ok(Method::Rk4 {
+                substeps: s as usize,
+            })
+        }
+        RawIntegrator::DormandPrince { rtol, atol } => {
+            if !(1e-14..=0.1).contains(&rtol) {
+                return Err(src.error(
+                    "integrator.rtol",
+                    format!("must be in [1e-14, 0.1], got {rtol}"),
+                ));
+            }
+            if !(atol.is_finite() && atol > 0.0 && atol <= 1.0) {
+                return Err(src.error("integrator.atol", format!("must be in (0, 1], got {atol}")));
+            }
+            Ok(Method::DormandPrince { rtol, atol })
+        }
+    }
+}
+
+fn input(src: &Source, raw: RawInput, control_rate: f64) -> Result<Input, InputError> {
+    Ok(match raw {
+        RawInput::Zero => Input::Zero,
+        RawInput::Constant { torque } => {
+            for (i, &x) in torque.iter().enumerate() {
+                finite(src, &format!("input.torque[{i}]"), x)?;
+            }
+            Input::Constant(torque)
+        }
+        RawInput::Sinusoid {
+            amplitude,
+            frequency,
+            phase,
+        } => {
+            let phase = phase.unwrap_or_else(|| vec![0.0; amplitude.len()]);
+            for (name, v) in [("input.frequency", &frequency), ("input.phase", &phase)] {
+                if v.len() != amplitude.len() {
+                    return Err(src.error(
+                        name,
+                        format!(
+                            "needs {} values (one per joint, as input.amplitude), got {}",
+                            amplitude.len(),
+                            v.len()
+                        ),
+                    ));
+                }
+            }
+            for (i, &x) in amplitude.iter().enumerate() {
+                finite(src, &format!("input.amplitude[{i}]"), x)?;
+            }
+            for (i, &x) in phase.iter().enumerate() {
+                finite(src, &format!("input.phase[{i}]"), x)?;
+            }
+            for (i, &f) in frequency.iter().enumerate() {
+                if !(f.is_finite() && f >= 0.0 && f <= control_rate / 2.0) {
+                    return Err(src.error(
+                        &format!("input.frequency[{i}]"),
+                        format!(
+                            "must be in [0, control_rate/2 = {}] Hz, got {f}",
+                            control_rate / 2.0
+                        ),
+                    ));
+                }
+            }
+            Input::Sinusoid {
+                amplitude,
+                frequency,
+                phase,
+            }
+        }
+    })
+}

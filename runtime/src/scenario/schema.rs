@@ -1,0 +1,169 @@
+//! The scenario file's schema as serde reads it: unknown keys are errors; values are checked
+//! in [`super`] and [`super::controller`].
+
+use crate::control::path::RawPath;
+use serde::Deserialize;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawScenario {
+    pub(super) description: Option<String>,
+    pub(super) model: String,
+    pub(super) duration: f64,
+    pub(super) control_rate: f64,
+    pub(super) output_rate: Option<f64>,
+    pub(super) plant: RawPlant,
+    pub(super) integrator: RawIntegrator,
+    pub(super) initial: Option<RawInitial>,
+    pub(super) input: Option<RawInput>,
+    pub(super) controller: Option<RawController>,
+    pub(super) path: Option<RawPath>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawController {
+    pub(super) kind: RawControllerKind,
+    pub(super) nominal_payload: f64,
+    pub(super) lambda: Vec<f64>,
+    pub(super) kv: Vec<f64>,
+    pub(super) epsilon_m: Option<f64>,
+    pub(super) boundary_layer: Option<f64>,
+    pub(super) rates: Option<RawRates>,
+    pub(super) startup: Option<RawStartup>,
+    pub(super) inverse_dynamics: Option<RawInverseDynamics>,
+    pub(super) td: Option<RawTd>,
+    pub(super) estimator: Option<RawEstimator>,
+    pub(super) network: Option<RawNetwork>,
+    pub(super) lqr: Option<RawLqr>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawControllerKind {
+    Composite,
+    ComputedTorque,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "kebab-case")]
+pub(super) enum RawStartup {
+    None,
+    Blend { duration: f64 },
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawInverseDynamics {
+    Slow,
+    Full,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawRates {
+    Td,
+    Measured,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawTd {
+    pub(super) stage1_r: Vec<f64>,
+    pub(super) stage1_h0: Vec<f64>,
+    pub(super) stage2_r: Vec<f64>,
+    pub(super) stage2_h0: Vec<f64>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawEstimatorKind {
+    Wrlsm,
+    Momentum,
+    Frozen,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawEstimator {
+    pub(super) kind: RawEstimatorKind,
+    pub(super) covariance: Option<f64>,
+    pub(super) forgetting: Option<f64>,
+    pub(super) every: Option<i64>,
+    pub(super) range: Option<[f64; 2]>,
+    pub(super) row_weights: Option<Vec<f64>>,
+    pub(super) min_excitation: Option<f64>,
+    pub(super) max_covariance: Option<f64>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawNetwork {
+    pub(super) enabled: bool,
+    pub(super) units: Option<i64>,
+    pub(super) gamma: Option<f64>,
+    pub(super) centre_range: Option<[f64; 2]>,
+    pub(super) width_range: Option<[f64; 2]>,
+    pub(super) seed: Option<u64>,
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawManifold {
+    Eq8,
+    Zero,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawLqr {
+    pub(super) enabled: bool,
+    pub(super) q: Option<Vec<f64>>,
+    pub(super) r: Option<Vec<f64>>,
+    pub(super) update_period: Option<f64>,
+    pub(super) manifold: Option<RawManifold>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawPlant {
+    pub(super) payload: f64,
+    pub(super) damping: Option<Vec<f64>>,
+    pub(super) disturbance: Option<RawDisturbance>,
+}
+
+#[derive(Deserialize, Copy, Clone)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawDisturbance {
+    None,
+    Paper,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "kebab-case")]
+pub(super) enum RawIntegrator {
+    Rk4 { substeps: Option<i64> },
+    DormandPrince { rtol: f64, atol: f64 },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawInitial {
+    pub(super) zeta: Option<Vec<f64>>,
+    pub(super) zeta_dot: Option<Vec<f64>>,
+    pub(super) zero_momentum: Option<bool>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "kebab-case")]
+pub(super) enum RawInput {
+    Zero,
+    Constant {
+        torque: Vec<f64>,
+    },
+    Sinusoid {
+        amplitude: Vec<f64>,
+        frequency: Vec<f64>,
+        phase: Option<Vec<f64>>,
+    },
+}

@@ -1,0 +1,7 @@
+//! The simulation engine: a run configuration, a driver choosing the torques, the sampled
+//! loop on the full plant and its outputs.
+
+pub mod closed_loop;
+pub mod engine;
+pub mod open_loop;
+pub mod output;
