@@ -16,7 +16,7 @@ use nalgebra::{Cholesky, SMatrix, SVector};
 /// (`SIN_COS_MAX_ABS` of every generated crate); beyond it the state has diverged.
 pub const MAX_ABS_COORDINATE: f64 = 1.0e6;
 
-/// A time for messages: rounded to the nanosecond, so k·dt prints as 0.15, not
+/// A time for messages: rounded to the nanosecond, so a step end prints as 0.15, not
 /// 0.15000000000000002.
 pub fn seconds(t: f64) -> f64 {
     (t * 1e9).round() / 1e9
@@ -267,10 +267,11 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         config.samples / config.output_every + 2,
     );
     let mut summary = Summary::new::<M, N>(config, plant.energy(&mut ws, &y.zeta, &y.zeta_dot));
-    let dt = 1.0 / config.control_rate;
+    // Sample instants k/f, correctly rounded (k·(1/f) would print 0.030000000000000002).
+    let instant = |k: usize| k as f64 / config.control_rate;
     let mut row = Vec::with_capacity(trajectory.width());
     for k in 0..=config.samples {
-        let t = k as f64 * dt;
+        let t = instant(k);
         check_state::<M, N>(&y).map_err(|f| SimError::at(t, f))?;
         driver
             .torques(k, t, &y, &mut tau)
@@ -300,7 +301,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         if k == config.samples {
             break;
         }
-        let t1 = (k + 1) as f64 * dt;
+        let t1 = instant(k + 1);
         step(plant, &mut ws, &mut integrator, t, t1, &tau, &mut y)
             .map_err(|f| SimError::at(t, f))?;
         if k % 64 == 0 {
