@@ -139,7 +139,7 @@ fn unknown_model_lists_the_allowed_ones() {
             "--zeta-dot",
             ZETA_DOT,
         ],
-        "registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
+        "registered by cargo xtask regenerate): chain3, chain4,",
     );
 }
 

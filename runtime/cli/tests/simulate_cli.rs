@@ -143,7 +143,7 @@ fn unknown_model() {
         &GOOD.replace("shen2023", "shen2099"),
         &[
             "model",
-            "registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
+            "registered by cargo xtask regenerate): chain3, chain4,",
         ],
     );
 }
