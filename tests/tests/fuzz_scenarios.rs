@@ -80,6 +80,7 @@ const EXTRA_STRINGS: &[&str] = &[
     "chain3",
     "chain4",
     "rigid2",
+    "fixed2",
     "shen2099",
     "",
     " ",

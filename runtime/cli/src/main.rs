@@ -186,6 +186,7 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         }
     };
     let default_out;
+    let defaulted = out.is_none();
     let out = match out {
         Some(o) => o,
         None => {
@@ -195,12 +196,15 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         }
     };
     if let Some(why) = unusable_out_dir(out) {
-        return bad_argument(
-            "--out",
-            out,
-            &why,
-            "give a directory for trajectory.csv and summary.json (created if missing)",
-        );
+        let (arg, allowed) = if defaulted {
+            ("--out (default)", "give --out DIR, a directory for trajectory.csv and summary.json (created if missing)")
+        } else {
+            (
+                "--out",
+                "give a directory for trajectory.csv and summary.json (created if missing)",
+            )
+        };
+        return bad_argument(arg, out, &why, allowed);
     }
     let model = match find_model(&scenario.model) {
         Ok(m) => m,

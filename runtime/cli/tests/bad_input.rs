@@ -4,7 +4,9 @@
 //! the output directory.
 //!
 //! Each command runs in a fresh temporary directory with relative paths, so the messages are
-//! the ones the table shows. With `BAD_INPUT_TABLE=1` (and `--nocapture`) each test prints
+//! the ones the table shows; the directory holds only the files the test writes before the
+//! run (a scenario, a path's CSV file, a file in the way of `--out`), and the run must leave
+//! it exactly so. With `BAD_INPUT_TABLE=1` (and `--nocapture`) each test prints
 //! its row's message, to refresh the table.
 
 use std::path::Path;
@@ -95,12 +97,24 @@ fn cli_row(row: &str, setup: &dyn Fn(&Path), args: &[&str], code: i32, needles: 
 fn scenario_row(row: &str, text: &str, needles: &[&str]) {
     let mut all = vec!["error: scenario.toml:"];
     all.extend_from_slice(needles);
+    simulate_row(row, text, &[], &all);
+}
+
+/// `flexarm simulate scenario.toml --out out` on `text`, with `files` (name, contents) written
+/// beside it first (they are part of the directory the run must leave unchanged); asserts
+/// exit code 2 and the needles.
+fn simulate_row(row: &str, text: &str, files: &[(&str, &str)], needles: &[&str]) {
     cli_row(
         row,
-        &|d| std::fs::write(d.join("scenario.toml"), text).expect("write scenario"),
+        &|d| {
+            std::fs::write(d.join("scenario.toml"), text).expect("write scenario");
+            for (name, contents) in files {
+                std::fs::write(d.join(name), contents).expect("write file");
+            }
+        },
         &["simulate", "scenario.toml", "--out", "out"],
         2,
-        &all,
+        needles,
     );
 }
 
@@ -118,6 +132,22 @@ fn paper_with(from: &str, to: &str) -> String {
     .expect("paper scenario");
     assert!(text.contains(from), "{from:?} not in w-ann-dm5.toml");
     text.replacen(from, to, 1)
+}
+
+/// The paper's W-ANN scenario followed by the desired path `[path]` with body `table`.
+fn paper_path(table: &str) -> String {
+    format!("{}\n[path]\n{table}\n", paper_with("", ""))
+}
+
+/// The `[path]` body that reads `path.csv` beside the scenario.
+const CSV_PATH: &str = "kind = \"csv\"\nfile = \"path.csv\"";
+
+/// The paper scenario following `path.csv` holding `csv`; asserts exit code 2 and the needles,
+/// the message beginning with the CSV file.
+fn csv_row(row: &str, csv: &str, needles: &[&str]) {
+    let mut all = vec!["error: path.csv"];
+    all.extend_from_slice(needles);
+    simulate_row(row, &paper_path(CSV_PATH), &[("path.csv", csv)], &all);
 }
 
 fn nothing(_: &Path) {}
@@ -615,6 +645,235 @@ fn scenario_startup_unknown_kind() {
     );
 }
 
+#[test]
+fn scenario_lqr_on_rigid_model() {
+    scenario_row(
+        "scenario_lqr_on_rigid_model",
+        &paper_with("model = \"shen2023\"", "model = \"rigid2\""),
+        &[
+            "controller.lqr.enabled",
+            "model rigid2 has none (all-rigid links)",
+            "set enabled = false or remove [controller.lqr]",
+        ],
+    );
+}
+
+#[test]
+fn scenario_momentum_estimator_on_fixed_base() {
+    scenario_row(
+        "scenario_momentum_estimator_on_fixed_base",
+        &paper_with("model = \"shen2023\"", "model = \"fixed2\"")
+            .replace("kind = \"wrlsm\"", "kind = \"momentum\""),
+        &[
+            "controller.estimator.kind",
+            "model fixed2 has a fixed base",
+            "use \"wrlsm\"",
+        ],
+    );
+}
+
+#[test]
+fn scenario_zero_momentum_on_fixed_base() {
+    scenario_row(
+        "scenario_zero_momentum_on_fixed_base",
+        &good_with("model = \"shen2023\"", "model = \"fixed2\"").replace(
+            "[integrator]",
+            "[initial]\nzero_momentum = true\n\n[integrator]",
+        ),
+        &[
+            "initial.zero_momentum",
+            "needs a free-floating base",
+            "fixed2",
+        ],
+    );
+}
+
+// ---------------------------------------------------------------- desired paths
+
+#[test]
+fn path_in_open_loop_scenario() {
+    scenario_row(
+        "path_in_open_loop_scenario",
+        &format!("{GOOD}\n[path]\nkind = \"paper\"\n"),
+        &["scenario.toml:17: path:", "[controller]", "open-loop"],
+    );
+}
+
+#[test]
+fn path_unknown_kind() {
+    scenario_row(
+        "path_unknown_kind",
+        &paper_path("kind = \"spline\""),
+        &[
+            "path.kind",
+            "unknown variant `spline`",
+            "`paper`",
+            "`sinusoid`",
+            "`points`",
+            "`csv`",
+        ],
+    );
+}
+
+#[test]
+fn path_sinusoid_wrong_count() {
+    scenario_row(
+        "path_sinusoid_wrong_count",
+        &paper_path("kind = \"sinusoid\"\namplitude = [0.5]\nfrequency = [0.1, 0.2]"),
+        &["path.amplitude", "needs 2 values (one per joint)", "got 1"],
+    );
+}
+
+#[test]
+fn path_sinusoid_amplitude_not_finite() {
+    scenario_row(
+        "path_sinusoid_amplitude_not_finite",
+        &paper_path("kind = \"sinusoid\"\namplitude = [nan, 0.5]\nfrequency = [0.1, 0.2]"),
+        &["path.amplitude[0]", "finite angle", "got NaN"],
+    );
+}
+
+#[test]
+fn path_sinusoid_negative_frequency() {
+    scenario_row(
+        "path_sinusoid_negative_frequency",
+        &paper_path("kind = \"sinusoid\"\namplitude = [0.5, 0.5]\nfrequency = [0.1, -0.2]"),
+        &["path.frequency[1]", "[0, 1e6] Hz", "got -0.2"],
+    );
+}
+
+#[test]
+fn path_points_too_few() {
+    scenario_row(
+        "path_points_too_few",
+        &paper_path("kind = \"points\"\ntimes = [0.0]\npositions = [[0.0, 0.0]]"),
+        &["path.times", "at least 2 via-points", "got 1"],
+    );
+}
+
+#[test]
+fn path_points_times_not_increasing() {
+    scenario_row(
+        "path_points_times_not_increasing",
+        &paper_path(
+            "kind = \"points\"\ntimes = [0.0, 2.0, 2.0]\npositions = [[0.0, 0.0], [1.0, 1.0], [0.5, 0.5]]",
+        ),
+        &["path.times[2]", "after path.times[1] = 2", "increase strictly"],
+    );
+}
+
+#[test]
+fn path_points_row_wrong_length() {
+    scenario_row(
+        "path_points_row_wrong_length",
+        &paper_path("kind = \"points\"\ntimes = [0.0, 2.0]\npositions = [[0.0, 0.0], [1.0]]"),
+        &[
+            "path.positions[1]",
+            "needs 2 values (one per joint)",
+            "got 1",
+        ],
+    );
+}
+
+#[test]
+fn path_points_position_not_finite() {
+    scenario_row(
+        "path_points_position_not_finite",
+        &paper_path("kind = \"points\"\ntimes = [0.0, 2.0]\npositions = [[0.0, 0.0], [inf, 1.0]]"),
+        &["path.positions[1][0]", "finite angle", "got inf"],
+    );
+}
+
+#[test]
+fn path_points_unknown_segments() {
+    scenario_row(
+        "path_points_unknown_segments",
+        &paper_path(
+            "kind = \"points\"\ntimes = [0.0, 2.0]\npositions = [[0.0, 0.0], [1.0, 1.0]]\nsegments = \"cubic\"",
+        ),
+        &[
+            "path.segments",
+            "\"quintic\" or \"minimum-jerk\"",
+            "got \"cubic\"",
+        ],
+    );
+}
+
+#[test]
+fn path_csv_missing_file() {
+    scenario_row(
+        "path_csv_missing_file",
+        &paper_path(CSV_PATH),
+        &["path.file", "cannot read path.csv", "No such file"],
+    );
+}
+
+#[test]
+fn path_csv_header_not_t() {
+    csv_row(
+        "path_csv_header_not_t",
+        "time,theta1,theta2\n0,0,0\n1,1,1\n",
+        &[
+            ":1: <header>",
+            "first column must be named t",
+            "got \"time\"",
+        ],
+    );
+}
+
+#[test]
+fn path_csv_wrong_column_count() {
+    csv_row(
+        "path_csv_wrong_column_count",
+        "t,theta1\n0,0\n1,1\n",
+        &[
+            ":1: <header>",
+            "needs 3 columns (t and one per joint)",
+            "got 2",
+        ],
+    );
+}
+
+#[test]
+fn path_csv_row_wrong_cell_count() {
+    csv_row(
+        "path_csv_row_wrong_cell_count",
+        "t,theta1,theta2\n0,0,0\n1,1\n",
+        &[":3: <row>", "needs 3 cells", "as the header", "got 2"],
+    );
+}
+
+#[test]
+fn path_csv_not_a_number() {
+    csv_row(
+        "path_csv_not_a_number",
+        "t,theta1,theta2\n0,0,0\n1,one,1\n",
+        &[":3: theta1", "must be a number", "got \"one\""],
+    );
+}
+
+#[test]
+fn path_csv_t_not_increasing() {
+    csv_row(
+        "path_csv_t_not_increasing",
+        "t,theta1,theta2\n0,0,0\n1,1,1\n0.5,0,0\n",
+        &[
+            ":4: t",
+            "after the previous row's t = 1",
+            "increase strictly",
+        ],
+    );
+}
+
+#[test]
+fn path_csv_too_few_rows() {
+    csv_row(
+        "path_csv_too_few_rows",
+        "t,theta1,theta2\n0,0,0\n",
+        &[": <csv>", "at least 2 rows after the header", "got 1"],
+    );
+}
+
 // ---------------------------------------------------------------- command line
 
 fn good_scenario(d: &Path) {
@@ -743,7 +1002,8 @@ fn cli_eval_unknown_model() {
         2,
         &[
             "--model: unknown model \"shen2024\"",
-            "allowed (models/*.toml, registered by cargo xtask regenerate): chain3, chain4, rigid2, shen2023",
+            "allowed (models/*.toml, registered by cargo xtask regenerate):",
+            "shen2023",
         ],
     );
 }
@@ -913,6 +1173,65 @@ fn cli_eval_repeated_argument() {
         &[
             "'--model <MODEL>' cannot be used multiple times",
             "usage: flexarm eval",
+        ],
+    );
+}
+
+#[test]
+fn cli_eval_negative_payload() {
+    cli_row(
+        "cli_eval_negative_payload",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+            "--payload",
+            "-1",
+        ],
+        2,
+        &["--payload: must be a finite mass >= 0 kg, got -1"],
+    );
+}
+
+#[test]
+fn cli_eval_nan_payload() {
+    cli_row(
+        "cli_eval_nan_payload",
+        &nothing,
+        &[
+            "eval",
+            "--model",
+            "shen2023",
+            "--zeta",
+            ZETA,
+            "--zeta-dot",
+            ZETA_DOT,
+            "--payload",
+            "NaN",
+        ],
+        2,
+        &["--payload: must be a finite mass >= 0 kg, got NaN"],
+    );
+}
+
+#[test]
+fn cli_default_out_below_a_file() {
+    cli_row(
+        "cli_default_out_below_a_file",
+        &|d| {
+            good_scenario(d);
+            std::fs::write(d.join("results"), "keep").expect("write");
+        },
+        &["simulate", "scenario.toml"],
+        2,
+        &[
+            "--out (default) results/scenario: results is not a directory",
+            "give --out DIR",
         ],
     );
 }

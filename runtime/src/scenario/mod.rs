@@ -122,7 +122,7 @@ impl Scenario {
         if raw.controller.is_none() && raw.path.is_some() {
             return Err(src.error(
                 "path",
-                "the desired path is followed by a [controller]; an open-loop scenario has none",
+                "a [path] is what a [controller] follows and this scenario is open-loop; remove [path], or replace [input] with a [controller]",
             ));
         }
         let input = input(
