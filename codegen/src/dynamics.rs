@@ -1,4 +1,4 @@
-//! The Lagrangian of the chain (MODEL.md §1–2) as symbolic matrices.
+//! The Lagrangian of the chain (docs/model.md §1–2) as symbolic matrices.
 //!
 //! Every body's position is a sum of terms `R(α_f)·v·b(x)`: a frame angle `α_f`, a local
 //! vector `v` of expressions and a shape function `b ∈ {1, x, φⱼ}`. Jacobian columns keep
@@ -335,7 +335,7 @@ fn beam_gram(rho: f64, lm: &LinkModes) -> Box<dyn Fn(Shape, Shape) -> f64> {
             (Shape::X, Shape::X) => l * l * l / 3.0,
             (Shape::One, Shape::Phi(j)) => integral[j],
             (Shape::X, Shape::Phi(j)) => moment[j],
-            // Mode shapes are orthogonal with ∫φ² = l (MODEL.md §1).
+            // Mode shapes are orthogonal with ∫φ² = l (docs/model.md §1).
             (Shape::Phi(i), Shape::Phi(j)) => {
                 if i == j {
                     l

@@ -110,7 +110,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         dynamics,
         &angles,
         quote!(mass_matrix),
-        " Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (MODEL.md §2).",
+        " Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (docs/model.md §2).",
         false,
         &[
             Output {
@@ -152,7 +152,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         dynamics,
         &angles,
         quote!(mass_matrix_partials),
-        " Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).",
+        " Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (docs/model.md §3).",
         false,
         &[Output { name: "dm0", entries: Entries::Partials(&dynamics.nested.dm0) }, Output { name: "dcm", entries: Entries::Partials(&dynamics.nested.dcm) }],
     );

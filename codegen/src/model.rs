@@ -1,4 +1,4 @@
-//! Model files: a planar serial chain of beams on a base (MODEL.md §1), read from TOML.
+//! Model files: a planar serial chain of beams on a base (docs/model.md §1), read from TOML.
 
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -342,7 +342,7 @@ impl Model {
         }
     }
 
-    /// Names of the generalized coordinates in MODEL.md's order (see [`Layout`]).
+    /// Names of the generalized coordinates in docs/model.md's order (see [`Layout`]).
     pub fn coordinate_names(&self) -> Vec<String> {
         let layout = self.layout();
         let mut names = Vec::with_capacity(layout.dof());

@@ -1,4 +1,4 @@
-//! Euler–Bernoulli mode shapes and the modal integrals the Lagrangian needs (MODEL.md §1–2).
+//! Euler–Bernoulli mode shapes and the modal integrals the Lagrangian needs (docs/model.md §1–2).
 //!
 //! Computed at generation time to full f64 precision: cantilever eigenvalues by bisection on
 //! the well-conditioned form `cos x + 1/cosh x = 0`, shapes in an overflow-free form, and

@@ -1,4 +1,4 @@
-//! Cost of the fast subsystem's LQR design: the CARE of the paper's (A_f, B_f) (eq. 43, MODEL.md
+//! Cost of the fast subsystem's LQR design: the CARE of the paper's (A_f, B_f) (eq. 43, docs/model.md
 //! §5) with Q = diag(100, 10, …), R = diag(100, 10), at θ = [0.3, 0.8], θ̇ = 0, payload 6 kg;
 //! cold (SDA) and warm (Newton from the solution at θ + [δ, δ], as in gain scheduling).
 

@@ -1,5 +1,5 @@
 //! The CARE solver (runtime/src/numerics/riccati.rs): SLICOT's SB02MD example, the paper's fast system
-//! (MODEL.md §4–5) at 20 configurations, cold against warm starts, random stabilisable systems,
+//! (docs/model.md §4–5) at 20 configurations, cold against warm starts, random stabilisable systems,
 //! and the cases that must fail: non-stabilisable pairs, undamped modes Q does not see, bad input.
 
 use flexarm::dynamics::joint_space::JointSpaceWorkspace;
@@ -27,7 +27,7 @@ fn fast_system(payload: f64, theta: [f64; 2]) -> Fast {
     )
 }
 
-/// MODEL.md §4: Q = diag(100, 10, …, 10), R = diag(100, 10).
+/// docs/model.md §4: Q = diag(100, 10, …, 10), R = diag(100, 10).
 fn paper_weights() -> (SMatrix<f64, 8, 8>, Matrix2<f64>) {
     let mut q = SMatrix::<f64, 8, 8>::identity() * 10.0;
     q[(0, 0)] = 100.0;

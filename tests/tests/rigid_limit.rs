@@ -4,13 +4,13 @@
 //! The 5×5 mass matrix is written out twice by hand: as Σ_b m_b J_vᵀJ_v + I_b J_ωᵀJ_ω with every
 //! body's centre-of-mass Jacobian column spelled out in sines and cosines of θ0, θ0+θ1,
 //! θ0+θ1+θ2 (the columns are themselves checked against difference quotients of the body
-//! positions of MODEL.md §1), and in the classic compact form (total mass, first moments,
+//! positions of docs/model.md §1), and in the classic compact form (total mass, first moments,
 //! `a + b cos θ` entries). Both are compared with the generated `M = M0 + m·Cm` (and `M0`, `Cm`
 //! separately) at 50 seeded random states (plus four folded/stretched/right-angle poses) and
 //! payloads 0, 1, 1.5, 6, 20 kg, to 1e-12 relative to the largest entry. The hand formula's
 //! analytic derivatives (checked against Richardson-extrapolated central differences of the
 //! hand formula) give the hand `∂M/∂ζk` and, through the
-//! Christoffel symbols of MODEL.md §2, the hand Coriolis matrix, compared with the generated
+//! Christoffel symbols of docs/model.md §2, the hand Coriolis matrix, compared with the generated
 //! partials (1e-12) and `H = H0 + m·CH` (1e-9).
 
 // Index loops read like the matrix formulas they implement.
@@ -205,7 +205,7 @@ fn bodies(p: &Params, zeta: &[f64; N], payload: f64) -> [Body; 6] {
     ]
 }
 
-/// Body positions and angles `[x, y, angle]` at ζ, straight from MODEL.md §1 (the point masses
+/// Body positions and angles `[x, y, angle]` at ζ, straight from docs/model.md §1 (the point masses
 /// carry angle 0: they have no rotational inertia).
 fn poses(p: &Params, zeta: &[f64; N]) -> [[f64; 3]; 6] {
     let a0 = zeta[T0];
@@ -517,7 +517,7 @@ fn states(seed: u64) -> Vec<([f64; N], [f64; N])> {
 // ---------------------------------------------------------------------------------------------
 
 /// The two hand forms agree with each other, and the hand Jacobian columns are the derivatives
-/// of the body positions of MODEL.md §1.
+/// of the body positions of docs/model.md §1.
 #[test]
 fn hand_forms_are_consistent() {
     let p = Params::from_file();

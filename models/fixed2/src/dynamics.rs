@@ -109,7 +109,7 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     if quadrant & 2 == 2 { (-s, -c) } else { (s, c) }
 }
 
-/// Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (MODEL.md §2).
+/// Mass matrix split by payload mass: M(ζ; m) = M0(ζ) + m·Cm(ζ) (docs/model.md §2).
 pub fn mass_matrix(
     zeta: &[f64; DOF],
     trig: &Trig,
@@ -417,7 +417,7 @@ pub fn coriolis_forces(
     chv[4] = 4.0 * t32 - t33;
 }
 
-/// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (MODEL.md §3).
+/// Partial derivatives `dm0[k] = ∂M0/∂ζk`, `dcm[k] = ∂Cm/∂ζk`, for the joint-space model (docs/model.md §3).
 pub fn mass_matrix_partials(
     zeta: &[f64; DOF],
     trig: &Trig,

@@ -1,5 +1,5 @@
 //! Payload-mass estimators: the paper's weighted recursive least squares (eqs. 14–17 with the
-//! errata of MODEL.md §5) on a linear-in-m regression η = φ·m, fed either by the full
+//! errata of docs/model.md §5) on a linear-in-m regression η = φ·m, fed either by the full
 //! equations of motion or by the base rows of the (zero) momentum.
 
 use crate::model::GeneratedModel;
@@ -205,7 +205,7 @@ impl<const N: usize> Default for RegressionBuffers<N> {
 }
 
 /// Forms the rows of η = φ·m into `phi`, `eta` and returns how many there are: N rows of the
-/// equations of motion (MODEL.md §5, eq. 14 on the full system; `q` the generalized forces,
+/// equations of motion (docs/model.md §5, eq. 14 on the full system; `q` the generalized forces,
 /// `acc` needed) or the base-momentum rows, 3 of a free-floating model (only `rate` needed).
 #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
 pub fn regression_rows<M: GeneratedModel<N>, const N: usize>(

@@ -1,4 +1,4 @@
-//! Han's discrete tracking differentiator (TD), the paper's eqs. 18–19 read as in MODEL.md §5:
+//! Han's discrete tracking differentiator (TD), the paper's eqs. 18–19 read as in docs/model.md §5:
 //! `x1 ← x1 + h·x2`, `x2 ← x2 + h·fhan(x1 − v, x2, r, h0)`, so `x1` tracks the signal `v` and
 //! `x2` its derivative (J. Han, "From PID to active disturbance rejection control", 2009).
 //!
@@ -43,7 +43,7 @@ fn sgn(x: f64) -> f64 {
     }
 }
 
-/// Han's time-optimal synthesis function, eq. 19 as corrected in MODEL.md §5: the acceleration,
+/// Han's time-optimal synthesis function, eq. 19 as corrected in docs/model.md §5: the acceleration,
 /// bounded by `r`, that brings `(x1, x2)` to rest at 0 in about the fewest steps of length `h0`.
 ///
 /// `d = r·h0`, `d0 = h0·d`, `y = x1 + h0·x2`, `a0 = √(d² + 8r|y|)`;

@@ -79,7 +79,7 @@ impl<const NR: usize, const NF: usize> SingularPerturbation<NR, NF> {
         }))
     }
 
-    /// The fast system L̇ = A_f L + B_f τ_f of eq. 43 with the errata of MODEL.md §5:
+    /// The fast system L̇ = A_f L + B_f τ_f of eq. 43 with the errata of docs/model.md §5:
     /// A_f = [0 I; −N̄ff K̃ 0], B_f = [0; N̄fr]; state L = [z − z̄; μ ż], fast time t/μ.
     /// Fixed size (NX = 2·NF, which stable Rust cannot write as a type), so gain scheduling
     /// allocates nothing.

@@ -115,7 +115,7 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         self.joints.len()
     }
 
-    /// Generalized forces Q: τᵢ − ξᵢ on the joint angles, zero elsewhere (MODEL.md §2).
+    /// Generalized forces Q: τᵢ − ξᵢ on the joint angles, zero elsewhere (docs/model.md §2).
     pub fn generalized_forces(
         &self,
         t: f64,

@@ -33,7 +33,7 @@ pub trait GeneratedModel<const N: usize> {
 
     /// Evaluates the sines and cosines at ζ.
     fn trig(zeta: &[f64; N]) -> Self::Trig;
-    /// `M0`, `Cm` with `M = M0 + m·Cm` (MODEL.md §2).
+    /// `M0`, `Cm` with `M = M0 + m·Cm` (docs/model.md §2).
     fn mass_matrix(
         zeta: &[f64; N],
         trig: &Self::Trig,

@@ -1,5 +1,5 @@
 //! The continuous algebraic Riccati equation AᵀP + PA − PBR⁻¹BᵀP + Q = 0 of the fast
-//! subsystem's LQR (paper eq. 45, MODEL.md §5): the stabilising P by the structure-preserving
+//! subsystem's LQR (paper eq. 45, docs/model.md §5): the stabilising P by the structure-preserving
 //! doubling algorithm (SDA; Chu, Fan & Lin, Linear Algebra Appl. 396, 2005), refined and warm
 //! started by Newton's method on the residual (Kleinman, IEEE TAC 13, 1968). Fixed sizes, no
 //! allocation; every answer is verified (residual, P ≻ 0, A − BK Hurwitz) before it is returned.
