@@ -1,10 +1,11 @@
-//! Shared fixtures for the physics tests: model files, random states, matrix assembly; and
-//! the TOML mutation engine of the parser fuzz tests.
+//! Shared fixtures for the physics tests: every registered model, model files, random states,
+//! matrix assembly; and the TOML mutation engine of the parser fuzz tests.
 
 use flexarm::GeneratedModel;
 use flexarm_codegen::Model;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
+use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::PathBuf;
 
 pub mod toml_mutation;
@@ -15,6 +16,44 @@ pub fn workspace_root() -> PathBuf {
         .parent()
         .expect("tests/ is in the workspace")
         .to_path_buf()
+}
+
+/// A check that applies to any model, run on every registered one by [`for_every_model`].
+pub trait ModelCheck {
+    /// Checks model `M`, registered as `name` (its model file is `models/<name>.toml`);
+    /// panics on failure.
+    fn check<M: GeneratedModel<N>, const N: usize>(&self, name: &'static str);
+}
+
+/// Runs `check` on every model of the registry, in name order, through
+/// `flexarm_registry::for_each_model!`: a model file added under `models/` is checked once
+/// `cargo xtask regenerate` has registered it, with no test edit. A failing model does not
+/// stop the others: its panic (printed as usual) is caught, and at the end one panic names
+/// every model that failed. Returns the names visited.
+pub fn for_every_model(check: &impl ModelCheck) -> Vec<&'static str> {
+    /// Infers `N` from the model's unit value (`_` for a const argument needs Rust 1.89).
+    fn one<C: ModelCheck, M: GeneratedModel<N>, const N: usize>(
+        check: &C,
+        _model: M,
+        name: &'static str,
+    ) {
+        check.check::<M, N>(name);
+    }
+    let (mut visited, mut failed) = (Vec::new(), Vec::new());
+    macro_rules! visit {
+        ($model:path, $name:literal) => {
+            visited.push($name);
+            if catch_unwind(AssertUnwindSafe(|| one(check, $model, $name))).is_err() {
+                failed.push($name);
+            }
+        };
+    }
+    flexarm_registry::for_each_model!(visit);
+    assert!(
+        failed.is_empty(),
+        "failed for {failed:?} of {visited:?} (messages above)"
+    );
+    visited
 }
 
 /// Reads `models/<name>.toml`.

@@ -1,13 +1,20 @@
 //! Base clamped and joints locked, a link's modal block (payload removed) must give the
 //! exact Euler–Bernoulli frequencies ω = β²√(EI/ρ) of the isolated beam. β comes from an
-//! independent root search here, not from the generator.
+//! independent root search here, not from the generator; the links, their boundaries and
+//! properties from the model file, for every registered model (every `models/*.toml`, through
+//! `flexarm_registry::for_each_model!`).
+//!
+//! The block is the isolated beam's when nothing rides on the link's deflection: a
+//! pinned-pinned link (the next joint stays on the chord) or the outermost link (the payload
+//! removed). A clamped-free link with links outboard carries their mass at its free end
+//! (block ρl·I + m_out·φ(l)φ(l)ᵀ), so it is not checked here; nor are rigid links (no modes).
+//! The free-floating base is clamped by the choice of check (the modal block of M does not
+//! involve the base); a fixed base is clamped anyway.
 
+use approx::{assert_abs_diff_eq, relative_eq};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{Boundary, Model};
-use flexarm_registry::{
-    flexarm_model_chain3 as chain3, flexarm_model_shen2023 as shen2023, Chain3, Shen2023,
-};
-use flexarm_tests::{mass_matrix, model_file, random_state, rng};
+use flexarm_tests::{for_every_model, mass_matrix, model_file, random_state, rng, ModelCheck};
 use nalgebra::DMatrix;
 
 /// The j-th root of cos x cosh x = −1, by bisection on cos x + 1/cosh x.
@@ -41,16 +48,39 @@ fn exact_frequencies(model: &Model, link: usize) -> Vec<f64> {
         .collect()
 }
 
+/// The links (0-based) whose modal block is the isolated beam's: pinned-pinned, or
+/// clamped-free and outermost.
+fn isolated_beams(model: &Model) -> Vec<usize> {
+    let last = model.links.len() - 1;
+    (0..model.links.len())
+        .filter(|&i| {
+            model.links[i].modes > 0
+                && match model.links[i].boundary {
+                    Boundary::PinnedPinned => true,
+                    Boundary::ClampedFree => i == last,
+                    Boundary::Rigid => false,
+                }
+        })
+        .collect()
+}
+
 /// Frequencies of the modal block of `link` at a random configuration with q = 0.
 fn block_frequencies<M: GeneratedModel<N>, const N: usize>(
     model: &Model,
     link: usize,
     seed: u64,
 ) -> Vec<f64> {
-    let prefix = format!("q{}", link + 1);
-    let idx: Vec<usize> = (0..N)
-        .filter(|&i| M::COORDINATES[i].starts_with(&prefix))
-        .collect();
+    let first = M::BASE + M::JOINTS + M::MODES_PER_LINK[..link].iter().sum::<usize>();
+    let idx: Vec<usize> = (first..first + M::MODES_PER_LINK[link]).collect();
+    for &i in &idx {
+        assert!(
+            M::COORDINATES[i].starts_with(&format!("q{}", link + 1)),
+            "{}: ζ[{i}] = {} is not a mode of link {}",
+            M::NAME,
+            M::COORDINATES[i],
+            link + 1
+        );
+    }
     let (mut zeta, _) = random_state::<M, N>(&mut rng(seed));
     for (i, z) in zeta.iter_mut().enumerate() {
         if M::COORDINATES[i].starts_with('q') {
@@ -76,39 +106,57 @@ fn block_frequencies<M: GeneratedModel<N>, const N: usize>(
     w
 }
 
-fn check<M: GeneratedModel<N>, const N: usize>(name: &str, link: usize) {
-    let model = model_file(name);
-    let exact = exact_frequencies(&model, link);
-    for seed in 0..5 {
-        let got = block_frequencies::<M, N>(&model, link, seed);
-        for (g, e) in got.iter().zip(&exact) {
-            assert!(
-                (g - e).abs() < 1e-9 * e,
-                "{name} link {}: ω = {g}, exact {e}",
-                link + 1
+struct IsolatedBeamFrequencies;
+
+impl ModelCheck for IsolatedBeamFrequencies {
+    fn check<M: GeneratedModel<N>, const N: usize>(&self, name: &'static str) {
+        let model = model_file(name);
+        let links = isolated_beams(&model);
+        let mut worst = 0.0f64;
+        for &link in &links {
+            let exact = exact_frequencies(&model, link);
+            for seed in 0..5 {
+                let got = block_frequencies::<M, N>(&model, link, seed);
+                assert_eq!(got.len(), exact.len(), "{name} link {}", link + 1);
+                for (g, e) in got.iter().zip(&exact) {
+                    worst = worst.max((g - e).abs() / e);
+                    assert!(
+                        relative_eq!(*g, *e, epsilon = 0.0, max_relative = 1e-9),
+                        "{name} link {}: ω = {g}, exact {e}",
+                        link + 1
+                    );
+                }
+            }
+        }
+        let numbered: Vec<usize> = links.iter().map(|i| i + 1).collect();
+        if links.is_empty() {
+            eprintln!("{name}: no pinned-pinned or outermost flexible link: nothing to check");
+        } else {
+            eprintln!(
+                "{name}: links {numbered:?} of {} give the isolated beam's frequencies within \
+                 {worst:.3e} relative (< 1e-9)",
+                model.links.len()
             );
         }
     }
 }
 
 #[test]
-fn paper_link2_cantilever() {
-    check::<Shen2023, { shen2023::DOF }>("shen2023", 1);
+fn modal_blocks_give_isolated_beam_frequencies() {
+    for_every_model(&IsolatedBeamFrequencies);
 }
 
+/// The links checked above include those the paper's model and chain3 were checked on by
+/// name: both of shen2023's (pinned-pinned, outer cantilever) and chain3's pinned-pinned
+/// middle and outer cantilever, but not its inner cantilever.
 #[test]
-fn paper_link1_pinned_pinned() {
-    check::<Shen2023, { shen2023::DOF }>("shen2023", 0);
-}
-
-#[test]
-fn three_links_outer_cantilever_and_pinned_middle() {
-    check::<Chain3, { chain3::DOF }>("chain3", 2);
-    check::<Chain3, { chain3::DOF }>("chain3", 1);
+fn isolated_beams_of_the_paper_and_chain3() {
+    assert_eq!(isolated_beams(&model_file("shen2023")), [0, 1]);
+    assert_eq!(isolated_beams(&model_file("chain3")), [1, 2]);
 }
 
 #[test]
 fn cantilever_roots_are_the_known_values() {
-    assert!((cantilever_root(1) - 1.875_104_068_711_961).abs() < 1e-13);
-    assert!((cantilever_root(2) - 4.694_091_132_974_175).abs() < 1e-13);
+    assert_abs_diff_eq!(cantilever_root(1), 1.875_104_068_711_961, epsilon = 1e-13);
+    assert_abs_diff_eq!(cantilever_root(2), 4.694_091_132_974_175, epsilon = 1e-13);
 }

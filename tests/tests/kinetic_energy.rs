@@ -1,18 +1,21 @@
 //! Kinetic energy by direct quadrature against the generated mass matrix.
 //!
-//! For `shen2023`, `chain3` and `chain4`, at 20 seeded random states each and payload
-//! masses 0, 1.5 and 6 kg, this test computes the kinetic energy of MODEL.md §2,
+//! For every registered model (every `models/*.toml`, through
+//! `flexarm_registry::for_each_model!`, its geometry read from the model file of the name the
+//! registry gives), at 20 seeded random states each and payload masses 0, 1.5 and 6 kg, this
+//! test computes the kinetic energy of MODEL.md §2,
 //!
 //! ```text
 //! T = ½ m0|ṙ0|² + ½ J0 θ̇0² + Σi ½ mhi|ṗi|² + Σi ½ ∫ ρi|ṙi(x)|² dx + ½ m|ṙp|²,
 //! ```
 //!
 //! straight from the position formulas of MODEL.md §1 (generalised to N links as its
-//! "Longer chains" section says) and checks that it equals `½ ζ̇ᵀ (M0 + m·Cm) ζ̇` from the
-//! generated code to 1e-10 relative. It also rebuilds every entry of M from the quadrature
-//! energy by polarisation, `Mij = T(ei + ej) − T(ei) − T(ej)`, and compares entry by entry
-//! (relative to the largest entry), which also catches an asymmetric or mis-placed entry
-//! that a single quadratic form could hide.
+//! "Longer chains" section says; a fixed base has no term and does not move) and checks that
+//! it equals `½ ζ̇ᵀ (M0 + m·Cm) ζ̇` from the generated code to 1e-10 relative. It also
+//! rebuilds every entry of M from the quadrature energy by polarisation,
+//! `Mij = T(ei + ej) − T(ei) − T(ej)`, and compares entry by entry (relative to the largest
+//! entry), which also catches an asymmetric or mis-placed entry that a single quadratic form
+//! could hide.
 //!
 //! Why it is independent of the generator: nothing here calls into `flexarm_codegen` except
 //! the model-file parser. The clamped-free frequency roots (bisection on
@@ -24,12 +27,10 @@
 //! generator's symbolic derivation, its modal constants or its coordinate ordering shows up
 //! as an energy mismatch.
 
+use approx::{abs_diff_eq, relative_eq};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary, Model};
-use flexarm_registry::{
-    flexarm_model_chain3, flexarm_model_chain4, flexarm_model_shen2023, Chain3, Chain4, Shen2023,
-};
-use flexarm_tests::{mass_matrix, model_file, random_state, rng};
+use flexarm_tests::{for_every_model, mass_matrix, model_file, random_state, rng, ModelCheck};
 use std::f64::consts::PI;
 
 /// Payload masses at which the energies are compared (kg).
@@ -361,7 +362,15 @@ fn polarise<const N: usize>(chain: &Chain, zeta: &[f64; N]) -> ([[f64; N]; N], [
     (m0, cm)
 }
 
-fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
+struct EnergyMatchesQuadrature;
+
+impl ModelCheck for EnergyMatchesQuadrature {
+    fn check<M: GeneratedModel<N>, const N: usize>(&self, name: &'static str) {
+        energy_matches_quadrature::<M, N>(name);
+    }
+}
+
+fn energy_matches_quadrature<M: GeneratedModel<N>, const N: usize>(name: &str) {
     let model = model_file(name);
     let chain = Chain::new(&model);
     assert_eq!(
@@ -381,8 +390,9 @@ fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
         let rho: f64 = link.rule.iter().map(|&(_, w)| w).sum::<f64>() / l;
         let x4: f64 = link.rule.iter().map(|&(x, w)| w * x.powi(4)).sum::<f64>() / rho;
         assert!(
-            (x4 / (l.powi(5) / 5.0) - 1.0).abs() < 1e-14,
-            "{name}: quadrature"
+            relative_eq!(x4, l.powi(5) / 5.0, epsilon = 0.0, max_relative = 1e-14),
+            "{name}: quadrature of x⁴ {x4}, exact {}",
+            l.powi(5) / 5.0
         );
         for a in 0..link.modes {
             for b in 0..link.modes {
@@ -395,7 +405,7 @@ fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
                     / (rho * l);
                 let expected = if a == b { 1.0 } else { 0.0 };
                 assert!(
-                    (ab - expected).abs() < 1e-13,
+                    abs_diff_eq!(ab, expected, epsilon = 1e-13),
                     "{name}: ∫φ{}φ{}/l = {ab}, expected {expected}",
                     a + 1,
                     b + 1
@@ -404,7 +414,7 @@ fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
         }
     }
 
-    // A different seeded stream per model (chain3 and chain4 share N).
+    // A different seeded stream per model (several share N).
     let seed = name.bytes().fold(0x6b69_6e65_7469_6300u64, |h, b| {
         h.rotate_left(8) ^ u64::from(b)
     });
@@ -426,7 +436,7 @@ fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
             let rel = (t_gen - t_quad).abs() / t_quad.abs();
             worst_t = worst_t.max(rel);
             assert!(
-                rel < TOLERANCE,
+                relative_eq!(t_gen, t_quad, epsilon = 0.0, max_relative = TOLERANCE),
                 "{name}, state {state}, payload {m}: T by quadrature {t_quad:.15e}, \
                  ½ζ̇ᵀMζ̇ {t_gen:.15e}, relative difference {rel:.3e}\n\
                  ζ = {zeta:?}\nζ̇ = {zeta_dot:?}\n\
@@ -460,16 +470,6 @@ fn check<M: GeneratedModel<N>, const N: usize>(name: &str) {
 }
 
 #[test]
-fn shen2023_kinetic_energy_matches_quadrature() {
-    check::<Shen2023, { flexarm_model_shen2023::DOF }>("shen2023");
-}
-
-#[test]
-fn chain3_kinetic_energy_matches_quadrature() {
-    check::<Chain3, { flexarm_model_chain3::DOF }>("chain3");
-}
-
-#[test]
-fn chain4_kinetic_energy_matches_quadrature() {
-    check::<Chain4, { flexarm_model_chain4::DOF }>("chain4");
+fn kinetic_energy_matches_quadrature() {
+    for_every_model(&EnergyMatchesQuadrature);
 }
