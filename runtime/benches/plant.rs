@@ -2,8 +2,8 @@
 //! of the open-loop paper scenario (10 s, RK4 at 5 kHz).
 
 use divan::black_box;
+use flexarm::catalog::{AnyModel, ControllerOf};
 use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
-use flexarm::model::{AnyModel, ControllerOf};
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::{Control, RunConfig};
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};

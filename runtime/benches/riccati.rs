@@ -3,8 +3,8 @@
 //! cold (SDA) and warm (Newton from the solution at θ + [δ, δ], as in gain scheduling).
 
 use divan::black_box;
+use flexarm::catalog::JointSpaceOf;
 use flexarm::dynamics::joint_space::JointSpaceWorkspace;
-use flexarm::model::JointSpaceOf;
 use flexarm::numerics::riccati::{solve_care, solve_care_warm};
 use flexarm_registry::Shen2023;
 use nalgebra::{Matrix2, SMatrix, Vector2};

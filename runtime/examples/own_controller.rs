@@ -2,12 +2,15 @@
 //! to the runtime with one macro line, and close a loop of your own around the runtime's plant.
 //!
 //! `cargo run -p flexarm --release --example own_controller`: a joint PD law slews the
-//! three-link `chain3` arm (2 kg payload, 1 % modal damping) to θ = (0.4, -0.3, 0.5) rad.
+//! three-link `chain3` arm (2 kg payload, 1 % modal damping) towards θ = (0.4, -0.3, 0.5) rad;
+//! link 3 is left vibrating (a PD law does nothing for the modes). Its stiff modes want the
+//! adaptive integrator: RK4 at two steps per 1 ms sample goes unstable.
 //! For your arm: `cargo xtask regenerate --model my_arm.toml --out my_arm`, depend on
 //! `flexarm-model-my_arm = { path = "my_arm" }` and change the macro line below.
 
-use flexarm::dynamics::plant::{Disturbance, PlantWorkspace};
-use flexarm::model::{GeneratedModel, PlantOf, StateOf};
+use flexarm::catalog::{PlantOf, StateOf};
+use flexarm::dynamics::plant::{Disturbance, PlantError, PlantWorkspace};
+use flexarm::model::GeneratedModel;
 use flexarm::numerics::integrator::{Integrator, Method};
 
 flexarm::generated_model!(MyArm, flexarm_model_chain3, "chain3");
@@ -15,11 +18,14 @@ flexarm::generated_model!(MyArm, flexarm_model_chain3, "chain3");
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let plant = PlantOf::<MyArm>::new(2.0, &[0.01; MyArm::MODES], Disturbance::None);
     let mut ws = PlantWorkspace::default();
-    let mut integrator = Integrator::new(Method::Rk4 { substeps: 2 });
+    let mut integrator = Integrator::new(Method::DormandPrince {
+        rtol: 1e-10,
+        atol: 1e-12,
+    });
     let mut y = StateOf::<MyArm>::zero();
     let joint = |i: usize| MyArm::BASE + i;
     let target = [0.4, -0.3, 0.5];
-    let (kp, kd) = (60.0, 40.0);
+    let (kp, kd) = (40.0, 10.0);
     let rate = 1000.0;
     let mut tau = [0.0; MyArm::JOINTS];
     for k in 0..(20.0 * rate) as usize {
@@ -30,7 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         let mut f = |t: f64, s: &StateOf<MyArm>| {
             let a = plant.accelerations(&mut ws, t, &s.zeta, &s.zeta_dot, &tau)?;
-            Ok(StateOf::<MyArm> {
+            Ok::<_, PlantError>(StateOf::<MyArm> {
                 zeta: s.zeta_dot,
                 zeta_dot: std::array::from_fn(|i| a[i]),
             })

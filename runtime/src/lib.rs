@@ -2,6 +2,7 @@
 //! controllers and the simulation engine. The CLI (`flexarm`), the reproduction and its plots
 //! live in `runtime/cli`, so this library carries no clap, plotters or fonts.
 
+pub mod catalog;
 pub mod control;
 pub mod dynamics;
 pub mod model;

@@ -7,7 +7,7 @@ use flexarm::control::payload_estimator::{
     regression_rows, EstimatorSettings, PayloadEstimator, Regression, RegressionBuffers,
 };
 use flexarm::control::tracking_differentiator::TdParamSet;
-use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
+use flexarm::dynamics::plant::{Disturbance, Plant, PlantError, PlantWorkspace};
 use flexarm::numerics::integrator::{Integrator, Method, State};
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 
@@ -47,7 +47,7 @@ fn plant_data(payload: f64) -> Vec<Sample> {
         });
         let mut f = |t: f64, s: &State<N>| {
             let a = plant.accelerations(&mut ws, t, &s.zeta, &s.zeta_dot, &tau)?;
-            Ok(State {
+            Ok::<_, PlantError>(State {
                 zeta: s.zeta_dot,
                 zeta_dot: std::array::from_fn(|i| a[i]),
             })

@@ -4,9 +4,9 @@
 //! (runtime/src/numerics/riccati.rs) and the simulator's divergence stop
 //! (runtime/src/sim/engine.rs).
 
+use flexarm::catalog::AnyModel;
 use flexarm::control::payload_estimator::{EstimatorSettings, PayloadEstimator, UpdateStatus};
 use flexarm::dynamics::plant::{Disturbance, Plant};
-use flexarm::model::AnyModel;
 use flexarm::numerics::integrator::State;
 use flexarm::numerics::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
 use flexarm::scenario::Scenario;

@@ -3,7 +3,7 @@
 //! ΔM = 0.5; at ΔM = 5 W-ANN no later than ANN, and within 3 s. The vibration claims it misses
 //! are reported by `flexarm reproduce`.
 
-use flexarm::model::AnyModel;
+use flexarm::catalog::AnyModel;
 use flexarm::scenario::Scenario;
 use flexarm_cli::metrics::{metrics, RunMetrics};
 use flexarm_registry::{run_scenario, Shen2023};

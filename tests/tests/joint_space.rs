@@ -2,9 +2,9 @@
 //! momentum, Ṁ* − 2H* skew with Ṁ* by finite differences, the Schur identity of eq. 9, and
 //! the fast subsystem's frequencies against the full system's free vibration.
 
+use flexarm::catalog::JointSpaceOf;
 use flexarm::dynamics::joint_space::JointSpaceWorkspace;
 use flexarm::dynamics::plant::{mass_matrix, Disturbance, Plant, PlantWorkspace};
-use flexarm::model::JointSpaceOf;
 use flexarm::sim::engine::zero_momentum;
 use flexarm::GeneratedModel;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};

@@ -2,8 +2,8 @@
 //! (docs/model.md §4–5) at 20 configurations, cold against warm starts, random stabilisable systems,
 //! and the cases that must fail: non-stabilisable pairs, undamped modes Q does not see, bad input.
 
+use flexarm::catalog::JointSpaceOf;
 use flexarm::dynamics::joint_space::JointSpaceWorkspace;
-use flexarm::model::JointSpaceOf;
 use flexarm::numerics::riccati::{
     solve_care, solve_care_warm, CareSolution, RiccatiError, TOLERANCE,
 };

@@ -5,8 +5,8 @@
 
 use clap::error::ErrorKind;
 use clap::{CommandFactory, Parser, Subcommand};
+use flexarm::catalog::AnyModel;
 use flexarm::model::evaluation::Evaluation;
-use flexarm::model::AnyModel;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
 use flexarm::sim::output::write_outputs;

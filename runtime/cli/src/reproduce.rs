@@ -67,7 +67,7 @@ struct Job {
     run: String,
     file: String,
     payload: f64,
-    model: &'static dyn flexarm::model::AnyModel,
+    model: &'static dyn flexarm::catalog::AnyModel,
     config: RunConfig,
 }
 

@@ -5,7 +5,7 @@ mod generated;
 
 pub use generated::*;
 
-use flexarm::model::AnyModel;
+use flexarm::catalog::AnyModel;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::{Outcome, Progress, SimError};
 

@@ -81,7 +81,7 @@ type Triple<const NR: usize> = ([f64; NR], [f64; NR], [f64; NR]);
 
 /// The composite controller for model `M` with N = BASE + NV coordinates, NV = NR + NF (NR
 /// joints, NF modal coordinates) and a fast state of NX = 2·NF; the dimensions come from the
-/// generated crate through [`ControllerOf`](crate::model::ControllerOf).
+/// generated crate through `catalog::ControllerOf<M>`.
 pub struct CompositeController<
     M,
     const N: usize,

@@ -2,8 +2,6 @@
 //! Dormand–Prince 5(4). The input is held (zero-order hold) over a call, and the adaptive
 //! integrator ends each call exactly at the sample instant, never stepping across it.
 
-use crate::dynamics::plant::PlantError;
-
 /// Plant state (ζ, ζ̇); also used for its time derivative (ζ̇, ζ̈).
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct State<const N: usize> {
@@ -124,12 +122,12 @@ const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
 
-/// Why integration stopped.
+/// Why integration stopped; `E` is the dynamics' own error.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum IntegrationError {
+pub enum IntegrationError<E> {
     /// The dynamics failed.
     #[error(transparent)]
-    Plant(#[from] PlantError),
+    Dynamics(#[from] E),
     /// The adaptive step fell below the smallest allowed step.
     #[error("the adaptive step size fell below {MIN_STEP:e} s (stiff or diverging dynamics)")]
     StepTooSmall,
@@ -146,13 +144,13 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// Advances `y` from `t0` to `t1` with `f(t, y) = dy/dt`.
-    pub fn advance(
+    pub fn advance<E>(
         &mut self,
-        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, PlantError>,
+        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, E>,
         t0: f64,
         t1: f64,
         y: &mut State<N>,
-    ) -> Result<(), IntegrationError> {
+    ) -> Result<(), IntegrationError<E>> {
         match self.method {
             Method::Rk4 { substeps } => {
                 let h = (t1 - t0) / substeps as f64;
@@ -166,13 +164,13 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
-    fn rk4_step(
+    fn rk4_step<E>(
         &mut self,
-        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, PlantError>,
+        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, E>,
         t: f64,
         h: f64,
         y: &State<N>,
-    ) -> Result<State<N>, PlantError> {
+    ) -> Result<State<N>, E> {
         let k1 = f(t, y)?;
         let k2 = f(t + 0.5 * h, &y.plus(&[(0.5 * h, &k1)]))?;
         let k3 = f(t + 0.5 * h, &y.plus(&[(0.5 * h, &k2)]))?;
@@ -187,15 +185,15 @@ impl<const N: usize> Integrator<N> {
         ]))
     }
 
-    fn dopri(
+    fn dopri<E>(
         &mut self,
-        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, PlantError>,
+        f: &mut impl FnMut(f64, &State<N>) -> Result<State<N>, E>,
         t0: f64,
         t1: f64,
         y: &mut State<N>,
         rtol: f64,
         atol: f64,
-    ) -> Result<(), IntegrationError> {
+    ) -> Result<(), IntegrationError<E>> {
         let mut t = t0;
         let mut h = self.step.unwrap_or((t1 - t0).min(1e-3));
         // The input changes at t0, so the first-same-as-last derivative is recomputed here.
@@ -309,7 +307,7 @@ mod tests {
     use super::*;
 
     /// Harmonic oscillator x'' = −x, exact solution cos t.
-    fn oscillator(_t: f64, y: &State<1>) -> Result<State<1>, PlantError> {
+    fn oscillator(_t: f64, y: &State<1>) -> Result<State<1>, std::convert::Infallible> {
         Ok(State {
             zeta: y.zeta_dot,
             zeta_dot: [-y.zeta[0]],

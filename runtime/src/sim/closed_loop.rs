@@ -139,8 +139,8 @@ impl<
 
 /// Runs a configuration on model `M` (N coordinates, NR joints, NF modes, NV = NR + NF,
 /// NX = 2·NF): open loop, or closed by the composite controller. The dimensions are derived
-/// from the generated crate by [`generated_model!`](crate::generated_model); call this
-/// through [`AnyModel::run`](crate::model::AnyModel::run).
+/// from the generated crate by `generated_model!`; call this
+/// through `catalog::AnyModel::run`.
 pub fn run<
     M: GeneratedModel<N>,
     const N: usize,

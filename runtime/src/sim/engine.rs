@@ -103,7 +103,7 @@ pub enum Failure {
     },
     /// The adaptive integrator gave up.
     #[error(transparent)]
-    Integration(IntegrationError),
+    Integration(IntegrationError<PlantError>),
     /// The controller failed.
     #[error(transparent)]
     Control(#[from] ControlError),
@@ -342,11 +342,13 @@ fn step<M: GeneratedModel<N>, const N: usize>(
         Ok(d)
     };
     integrator.advance(&mut f, t, t1, y).map_err(|e| match e {
-        IntegrationError::Plant(PlantError::NonFiniteState { index }) => Failure::NotFiniteInStep {
-            coordinate: state_name::<M, N>(index),
-            step_end: t1,
-        },
-        IntegrationError::Plant(source) => Failure::Plant {
+        IntegrationError::Dynamics(PlantError::NonFiniteState { index }) => {
+            Failure::NotFiniteInStep {
+                coordinate: state_name::<M, N>(index),
+                step_end: t1,
+            }
+        }
+        IntegrationError::Dynamics(source) => Failure::Plant {
             source,
             step_end: t1,
         },

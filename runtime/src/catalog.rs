@@ -1,0 +1,191 @@
+//! Generated models as the rest of the runtime uses them: [`AnyModel`], a model behind a
+//! pointer that the CLI and the registry select by name, [`Types`] (`PlantOf<M>`,
+//! `ControllerOf<M>`) and the macros that wire a generated crate to both, every const-generic
+//! dimension derived in one place from the crate's own shape. The top of the runtime's layers.
+
+use crate::model::evaluation::{EvalError, Evaluation};
+use crate::model::Shape;
+use crate::sim::engine::{Outcome, Progress, RunConfig, SimError};
+
+/// A registered model behind a pointer: what the CLI and other by-name users need, with the
+/// dimensions fixed inside by [`generated_model!`](crate::generated_model).
+pub trait AnyModel: Sync {
+    /// Model name (the model file's stem).
+    fn name(&self) -> &'static str;
+    /// Coordinate names in ζ order.
+    fn coordinates(&self) -> &'static [&'static str];
+    /// The model's dimensions.
+    fn shape(&self) -> Shape;
+    /// M0, Cm, H0, CH, K at (ζ, ζ̇), and M, H at `payload` when given.
+    fn evaluate(
+        &self,
+        zeta: &[f64],
+        zeta_dot: &[f64],
+        payload: Option<f64>,
+    ) -> Result<Evaluation, EvalError>;
+    /// Runs a configuration (open or closed loop) on the full plant.
+    fn run(&self, config: &RunConfig, progress: Progress) -> Result<Outcome, SimError>;
+}
+
+/// Implements [`GeneratedModel`](crate::model::GeneratedModel) and [`AnyModel`] for a unit struct over a generated crate;
+/// every const-generic dimension the runtime uses is derived here from the crate's own
+/// constants, so a user writes only
+///
+/// `flexarm::generated_model!(MyArm, flexarm_model_my_arm, "my_arm");`
+#[macro_export]
+macro_rules! generated_model {
+    ($ty:ident, $krate:ident, $name:literal) => {
+        #[doc = concat!("The generated model `", $name, "`.")]
+        #[derive(Copy, Clone, Debug, Default)]
+        pub struct $ty;
+
+        impl $crate::model::GeneratedModel<{ $krate::DOF }> for $ty {
+            const NAME: &'static str = $name;
+            const COORDINATES: [&'static str; $krate::DOF] = $krate::COORDINATES;
+            const STIFFNESS: [f64; $krate::DOF] = $krate::STIFFNESS;
+            const FREE_FLOATING: bool = $krate::FREE_FLOATING;
+            const BASE: usize = $krate::BASE_COORDINATES;
+            const JOINTS: usize = $krate::JOINTS;
+            const MODES: usize = $krate::MODES;
+            const MODES_PER_LINK: &'static [usize] = &$krate::MODES_PER_LINK;
+            type Trig = $krate::Trig;
+
+            #[inline]
+            fn trig(zeta: &[f64; $krate::DOF]) -> Self::Trig {
+                $krate::Trig::new(zeta)
+            }
+            #[inline]
+            fn mass_matrix(
+                zeta: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                m0: &mut [[f64; $krate::DOF]; $krate::DOF],
+                cm: &mut [[f64; $krate::DOF]; $krate::DOF],
+            ) {
+                $krate::mass_matrix(zeta, trig, m0, cm)
+            }
+            #[inline]
+            fn coriolis_matrix(
+                zeta: &[f64; $krate::DOF],
+                zeta_dot: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                h0: &mut [[f64; $krate::DOF]; $krate::DOF],
+                ch: &mut [[f64; $krate::DOF]; $krate::DOF],
+            ) {
+                $krate::coriolis_matrix(zeta, zeta_dot, trig, h0, ch)
+            }
+            #[inline]
+            fn coriolis_forces(
+                zeta: &[f64; $krate::DOF],
+                zeta_dot: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                h0v: &mut [f64; $krate::DOF],
+                chv: &mut [f64; $krate::DOF],
+            ) {
+                $krate::coriolis_forces(zeta, zeta_dot, trig, h0v, chv)
+            }
+            #[inline]
+            fn mass_matrix_partials(
+                zeta: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                dm0: &mut [[[f64; $krate::DOF]; $krate::DOF]; $krate::DOF],
+                dcm: &mut [[[f64; $krate::DOF]; $krate::DOF]; $krate::DOF],
+            ) {
+                $krate::mass_matrix_partials(zeta, trig, dm0, dcm)
+            }
+        }
+
+        impl $crate::catalog::Types for $ty {
+            type Plant = $crate::dynamics::plant::Plant<$ty, { $krate::DOF }>;
+            type JointSpace = $crate::dynamics::joint_space::JointSpaceModel<
+                $ty,
+                { $krate::DOF },
+                { $krate::JOINTS + $krate::MODES },
+                { $krate::JOINTS },
+                { $krate::MODES },
+            >;
+            type Controller = $crate::control::composite::CompositeController<
+                $ty,
+                { $krate::DOF },
+                { $krate::JOINTS + $krate::MODES },
+                { $krate::JOINTS },
+                { $krate::MODES },
+                { 2 * $krate::MODES },
+            >;
+            type State = $crate::numerics::integrator::State<{ $krate::DOF }>;
+        }
+
+        impl $crate::catalog::AnyModel for $ty {
+            fn name(&self) -> &'static str {
+                $name
+            }
+            fn coordinates(&self) -> &'static [&'static str] {
+                &$krate::COORDINATES
+            }
+            fn shape(&self) -> $crate::model::Shape {
+                $crate::model::Shape::of::<$ty, { $krate::DOF }>()
+            }
+            fn evaluate(
+                &self,
+                zeta: &[f64],
+                zeta_dot: &[f64],
+                payload: Option<f64>,
+            ) -> Result<$crate::model::evaluation::Evaluation, $crate::model::evaluation::EvalError>
+            {
+                $crate::model::evaluation::evaluate::<$ty, { $krate::DOF }>(zeta, zeta_dot, payload)
+            }
+            fn run(
+                &self,
+                config: &$crate::sim::engine::RunConfig,
+                progress: $crate::sim::engine::Progress,
+            ) -> Result<$crate::sim::engine::Outcome, $crate::sim::engine::SimError> {
+                $crate::sim::closed_loop::run::<
+                    $ty,
+                    { $krate::DOF },
+                    { $krate::JOINTS + $krate::MODES },
+                    { $krate::JOINTS },
+                    { $krate::MODES },
+                    { 2 * $krate::MODES },
+                >(config, progress)
+            }
+        }
+    };
+}
+
+/// Registers generated crates: one [`generated_model!`](crate::generated_model) type per
+/// entry, the crates re-exported, `NAMES` and `MODELS` in the given order, and [`find`]-style
+/// lookup. Written by `cargo xtask regenerate` into the registry crate.
+#[macro_export]
+macro_rules! register_models {
+    ($($ty:ident => $krate:ident, $name:literal;)*) => {
+        $(
+            pub use $krate;
+            $crate::generated_model!($ty, $krate, $name);
+        )*
+        /// Names of the registered models, as accepted by `--model`.
+        pub const NAMES: &[&str] = &[$($name),*];
+        /// Every registered model, in name order.
+        pub static MODELS: &[&dyn $crate::catalog::AnyModel] = &[$(&$ty),*];
+    };
+}
+
+/// The runtime's types at a model's dimensions, so users name them without writing numbers:
+/// `PlantOf<MyArm>`, `ControllerOf<MyArm>`.
+pub trait Types {
+    /// The full plant.
+    type Plant;
+    /// The joint-space (reduced) model.
+    type JointSpace;
+    /// The composite controller of the paper.
+    type Controller;
+    /// The state (ζ, ζ̇).
+    type State;
+}
+
+/// The plant of model `M`.
+pub type PlantOf<M> = <M as Types>::Plant;
+/// The joint-space model of model `M`.
+pub type JointSpaceOf<M> = <M as Types>::JointSpace;
+/// The composite controller on model `M`.
+pub type ControllerOf<M> = <M as Types>::Controller;
+/// The state of model `M`.
+pub type StateOf<M> = <M as Types>::State;
