@@ -232,7 +232,7 @@ name = \"flexarm-model-{name}\"\n\
 description = \"Generated dynamics of the {name} flexible chain (flexarm)\"\n\
 version = \"0.1.0\"\n\
 edition = \"2021\"\n\
-license = \"MIT OR Apache-2.0\"\n\
+license = \"MIT\"\n\
 publish = false\n\
 \n\
 [features]\n\
