@@ -1,0 +1,325 @@
+//! The closed-loop examples on arms other than the paper's (scenarios/examples/), and the
+//! controller's all-rigid (`rigid2`) and fixed-base (`fixed2`) paths.
+//!
+//! "Tracks" is judged with `flexarm_cli::metrics` on the typed trajectory: every joint within
+//! 0.01 rad of the path from a time to the end of the run (`track_settle_s`; the examples start
+//! on the path at rest and never leave the band, so that time is 0), the largest |e| over the
+//! whole run and over its last 2 s, and the payload estimate within 2 % of the true payload
+//! from a time to the end (`mass_settle_s`). Free-floating runs also keep |px|, |py|, |l0|
+//! below 1e-6 (the plant conserves momentum; more is integration error). Thresholds sit a
+//! little above the figures measured when they were set, given beside each.
+
+use flexarm::catalog::AnyModel;
+use flexarm::scenario::Scenario;
+use flexarm::sim::engine::Outcome;
+use flexarm_cli::metrics::{metrics, RunMetrics};
+use flexarm_registry::{run_scenario, Fixed2, Rigid2};
+use flexarm_tests::workspace_root;
+
+/// What a test needs of one run.
+struct Run {
+    metrics: RunMetrics,
+    outcome: Outcome,
+}
+
+impl Run {
+    /// Per joint, the largest |e| over the whole run (rad).
+    fn max_abs_error(&self) -> Vec<f64> {
+        let tr = &self.outcome.trajectory;
+        (1..=self.metrics.track_settle_s.len())
+            .map(|j| {
+                tr.column(&format!("e{j}"))
+                    .expect("a closed-loop column")
+                    .fold(0.0, |m, e| f64::max(m, e.abs()))
+            })
+            .collect()
+    }
+}
+
+fn run(sc: &Scenario) -> Run {
+    let outcome = run_scenario(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let metrics = metrics(&outcome.trajectory, sc.payload, 0.0).unwrap_or_else(|e| panic!("{e}"));
+    Run { metrics, outcome }
+}
+
+fn example(name: &str) -> Run {
+    let path = workspace_root().join(format!("scenarios/examples/{name}.toml"));
+    run(&Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}")))
+}
+
+/// Each value of `got` below the same entry of `limit`.
+fn below(what: &str, got: &[f64], limit: &[f64]) {
+    assert_eq!(got.len(), limit.len(), "{what}: {got:?}");
+    for (i, (g, l)) in got.iter().zip(limit).enumerate() {
+        assert!(g < l, "{what}[{i}] = {g:e}, limit {l:e} (all: {got:?})");
+    }
+}
+
+/// Every joint inside the 0.01 rad band for the whole run.
+fn never_leaves_the_band(m: &RunMetrics) {
+    assert!(
+        m.track_settle_s.iter().all(|t| *t == Some(0.0)),
+        "{:?}",
+        m.track_settle_s
+    );
+}
+
+/// The payload estimate within 2 % before `by` s, overshooting by less than `overshoot`
+/// (relative).
+fn finds_the_payload(m: &RunMetrics, by: f64, overshoot: f64) {
+    let t = m.mass_settle_s.expect("the estimate settles");
+    assert!(t < by, "m̂ within 2 % from {t} s");
+    assert!(
+        m.mass_overshoot < overshoot,
+        "overshoot {}",
+        m.mass_overshoot
+    );
+}
+
+fn momentum_below_1e_6(o: &Outcome) {
+    let p = o.summary.max_abs_momentum().expect("free-floating");
+    assert!(p < 1e-6, "max |px|, |py|, |l0| = {p:e}");
+}
+
+/// chain3-w-ann: every joint within 0.01 rad of the path for the whole 10 s (max |e| 4.6e-4,
+/// 5.0e-4, 1.7e-3 rad; over the last 2 s 3.4e-5, 3.4e-5, 8.7e-5 rad); m̂ within 2 % of 2 kg
+/// from 0.17 s, no overshoot; momenta 4.9e-8; torques 3.6, 2.8, 1.6 N·m RMS (8.4, 7.3,
+/// 4.3 N·m at most); first-mode RMS after 2 s 9.9e-3, 4.3e-4, 9.1e-3 m.
+#[test]
+fn chain3_example_tracks_its_path_and_finds_its_payload() {
+    let r = example("chain3-w-ann");
+    let m = &r.metrics;
+    never_leaves_the_band(m);
+    below("max |e|", &r.max_abs_error(), &[1e-3, 1e-3, 2.5e-3]);
+    below(
+        "max |e| last 2 s",
+        &m.max_abs_error_last_2s,
+        &[1e-4, 1e-4, 2e-4],
+    );
+    finds_the_payload(m, 0.25, 0.01);
+    momentum_below_1e_6(&r.outcome);
+    below("RMS τ", &m.rms_tau, &[5.0, 4.0, 2.5]);
+    below(
+        "max |τ|",
+        &r.outcome.summary.max_abs_tau,
+        &[12.0, 10.0, 6.0],
+    );
+    below(
+        "first-mode RMS",
+        &m.rms_mode1_after_2s,
+        &[1.5e-2, 1e-3, 1.5e-2],
+    );
+}
+
+/// chain4-w-ann: every joint within 0.01 rad of the path for the whole 10 s (max |e| 7.1e-6,
+/// 7.2e-5, 8.4e-5, 9.6e-4 rad; over the last 2 s 9.9e-7, 1.6e-5, 1.7e-5, 4.9e-5 rad); m̂
+/// within 2 % of 1.2 kg from 0.18 s, no overshoot; momenta 6.7e-9; torques 5.5, 5.2, 2.3,
+/// 0.8 N·m RMS (12.6, 11.2, 6.0, 2.0 N·m at most); first-mode RMS after 2 s (links 2–4; link
+/// 1 is rigid) 1.8e-2, 2.9e-4, 4.3e-3 m.
+#[test]
+fn chain4_example_tracks_its_path_and_finds_its_payload() {
+    let r = example("chain4-w-ann");
+    let m = &r.metrics;
+    never_leaves_the_band(m);
+    below("max |e|", &r.max_abs_error(), &[5e-5, 2e-4, 2e-4, 1.5e-3]);
+    below(
+        "max |e| last 2 s",
+        &m.max_abs_error_last_2s,
+        &[1e-5, 5e-5, 5e-5, 1e-4],
+    );
+    finds_the_payload(m, 0.25, 0.01);
+    momentum_below_1e_6(&r.outcome);
+    below("RMS τ", &m.rms_tau, &[7.0, 7.0, 3.0, 1.2]);
+    below(
+        "max |τ|",
+        &r.outcome.summary.max_abs_tau,
+        &[16.0, 14.0, 8.0, 3.0],
+    );
+    below(
+        "first-mode RMS",
+        &m.rms_mode1_after_2s,
+        &[2.5e-2, 1e-3, 6e-3],
+    );
+}
+
+/// A closed loop on the all-rigid `rigid2` along three via-points, with the momentum
+/// estimator (true 3 kg, nominal 1 kg) and the paper's network; `lqr` is the
+/// `[controller.lqr]` table's `enabled` value.
+fn rigid2(lqr: bool) -> String {
+    format!(
+        r#"
+model = "rigid2"
+duration = 8.0
+control_rate = 1000.0
+[plant]
+payload = 3.0
+[integrator]
+kind = "rk4"
+substeps = 2
+[controller]
+kind = "composite"
+nominal_payload = 1.0
+inverse_dynamics = "{{ID}}"
+lambda = [20.0, 20.0]
+kv = [200.0, 200.0]
+boundary_layer = 0.2
+rates = "measured"
+[controller.estimator]
+kind = "momentum"
+[controller.network]
+enabled = true
+[controller.lqr]
+enabled = {lqr}
+[path]
+kind = "points"
+times = [0.0, 2.0, 4.0, 6.0]
+positions = [[0.0, 0.0], [0.8, -0.6], [0.3, 0.7], [0.5, 0.2]]
+"#
+    )
+}
+
+/// The all-rigid path: with the LQR disabled the loop tracks with either inverse dynamics
+/// (one model on rigid links, M̄rr = S; Kv an acceleration gain in the full law, a torque
+/// gain in the slow one): within 0.01 rad throughout, max |e| 3.5e-7 rad (full) and 4.7e-6 rad
+/// (slow), m̂ within 2 % from 0.30 s, momenta 1e-12.
+#[test]
+fn rigid2_tracks_with_the_lqr_disabled() {
+    for (id, max_e) in [("full", 1e-6), ("slow", 2e-5)] {
+        let text = rigid2(false).replace("{ID}", id);
+        let sc = Scenario::from_str(&text, "rigid2.toml").unwrap_or_else(|e| panic!("{e}"));
+        let r = run(&sc);
+        never_leaves_the_band(&r.metrics);
+        below(&format!("{id}: max |e|"), &r.max_abs_error(), &[max_e; 2]);
+        finds_the_payload(&r.metrics, 0.4, 0.01);
+        momentum_below_1e_6(&r.outcome);
+        assert!(r.metrics.rms_mode1_after_2s.is_empty(), "no flexible link");
+    }
+}
+
+/// Enabling the LQR on an all-rigid model is refused before the run, naming the field.
+#[test]
+fn rigid2_refuses_the_lqr() {
+    let text = rigid2(true).replace("{ID}", "full");
+    let sc = Scenario::from_str(&text, "rigid2.toml").expect("parses");
+    let e = sc
+        .run_config(&Rigid2.shape(), Rigid2.coordinates())
+        .expect_err("no modes for the LQR");
+    assert_eq!(e.field, "controller.lqr.enabled", "{e}");
+    assert!(e.message.contains("rigid2"), "{e}");
+    assert!(run_scenario(&sc, &mut |_, _| {}).is_err());
+}
+
+/// `fixed2` released from bent links and moving joints with no torque: T + V stays within
+/// 1e-8 of its initial value (relative; measured 1.7e-10 with rtol 1e-10), and a fixed base
+/// reports no momenta.
+#[test]
+fn fixed2_open_loop_conserves_energy() {
+    let text = r#"
+model = "fixed2"
+duration = 5.0
+control_rate = 100.0
+[plant]
+payload = 1.0
+[integrator]
+kind = "dormand-prince"
+rtol = 1e-10
+atol = 1e-12
+[initial]
+zeta = [0.3, -0.4, 0.02, 0.01, -0.002]
+zeta_dot = [0.2, -0.3, 0.0, 0.0, 0.0]
+"#;
+    let sc = Scenario::from_str(text, "fixed2-free.toml").unwrap_or_else(|e| panic!("{e}"));
+    let s = run_scenario(&sc, &mut |_, _| {})
+        .unwrap_or_else(|e| panic!("{e}"))
+        .summary;
+    assert!(s.energy_initial > 0.1, "{s:?}");
+    let drift = s.max_abs_energy_change / s.energy_initial;
+    assert!(drift < 1e-8, "relative energy change {drift:e}");
+    assert_eq!(s.max_abs_momentum(), None);
+}
+
+/// A closed loop on the fixed-base `fixed2` along four via-points (true payload 1 kg), the
+/// payload from `estimator` (the `[controller.estimator]` table's body); the paper's network.
+///
+/// The WRLSM regresses on accelerations from the tracking differentiators, whose lag is about
+/// 4·h0·ω on a mode of ω (two stages, docs/model.md §4.2); link 2's held-joint mode is at
+/// 80–89 rad/s. Within 2 % of the payload from (h0 of both stages): 1 ms 0.15 s, 2 ms 1.0 s,
+/// 5 ms 5.3 s; with the paper's TD (h0 = 0.03–0.04 s) m̂ ranges over 0–5.1 kg after 0.5 s and
+/// never settles (a forgetting factor of 0.999 does not help: 0–5.4 kg), and with the paper's
+/// TD rates in the law too the run diverges at 1.7 s. Hence h0 = the control period, r = 1e5.
+fn fixed2(nominal: f64, estimator: &str) -> String {
+    format!(
+        r#"
+model = "fixed2"
+duration = 9.0
+control_rate = 1000.0
+[plant]
+payload = 1.0
+[integrator]
+kind = "rk4"
+substeps = 5
+[controller]
+kind = "composite"
+nominal_payload = {nominal}
+inverse_dynamics = "full"
+lambda = [20.0, 20.0]
+kv = [400.0, 800.0]
+boundary_layer = 0.2
+rates = "measured"
+[controller.td]
+stage1_r = [1e5, 1e5]
+stage1_h0 = [0.001, 0.001]
+stage2_r = [1e5, 1e5]
+stage2_h0 = [0.001, 0.001]
+[controller.estimator]
+{estimator}
+[controller.network]
+enabled = true
+[path]
+kind = "points"
+times = [0.0, 2.5, 5.0, 7.5]
+positions = [[0.0, 0.0], [0.4, -0.3], [0.7, 0.3], [0.3, 0.1]]
+"#
+    )
+}
+
+/// The fixed-base path tracks with the WRLSM on fast-TD accelerations (nominal 0.3 kg) and
+/// with the estimate frozen at the true mass: within 0.01 rad throughout (max |e| 1.4e-5,
+/// 3.7e-5 rad either way), the WRLSM's m̂ within 2 % from 0.15 s (1.1 % overshoot); links'
+/// first-mode RMS after 2 s 1.1e-2, 4.5e-3 m.
+#[test]
+fn fixed2_tracks_with_the_wrlsm_or_a_frozen_estimate() {
+    for (label, nominal, estimator) in [
+        ("wrlsm", 0.3, "kind = \"wrlsm\""),
+        ("frozen", 1.0, "kind = \"frozen\""),
+    ] {
+        let text = fixed2(nominal, estimator);
+        let sc = Scenario::from_str(&text, "fixed2.toml").unwrap_or_else(|e| panic!("{e}"));
+        let r = run(&sc);
+        never_leaves_the_band(&r.metrics);
+        below(
+            &format!("{label}: max |e|"),
+            &r.max_abs_error(),
+            &[5e-5, 1e-4],
+        );
+        finds_the_payload(&r.metrics, 0.25, 0.03);
+        below(
+            &format!("{label}: first-mode RMS"),
+            &r.metrics.rms_mode1_after_2s,
+            &[1.5e-2, 7e-3],
+        );
+        assert_eq!(r.outcome.summary.max_abs_momentum(), None);
+    }
+}
+
+/// The base-momentum regression is refused on a fixed base, naming the field.
+#[test]
+fn fixed2_refuses_the_momentum_estimator() {
+    let text = fixed2(0.3, "kind = \"momentum\"");
+    let sc = Scenario::from_str(&text, "fixed2.toml").expect("parses");
+    let e = sc
+        .run_config(&Fixed2.shape(), Fixed2.coordinates())
+        .expect_err("no base momentum");
+    assert_eq!(e.field, "controller.estimator.kind", "{e}");
+    assert!(e.message.contains("fixed2"), "{e}");
+}
