@@ -323,3 +323,148 @@ fn fixed2_refuses_the_momentum_estimator() {
     assert_eq!(e.field, "controller.estimator.kind", "{e}");
     assert!(e.message.contains("fixed2"), "{e}");
 }
+
+/// `text` with the per-joint list `key = [...]` set to `value` on every one of `joints` joints.
+fn with_gain(text: &str, key: &str, value: &str, joints: usize) -> String {
+    text.lines()
+        .map(|l| {
+            if l.starts_with(&format!("{key} = [")) {
+                format!("{key} = [{}]", vec![value; joints].join(", "))
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Every variant of the controller the paper model runs also runs on the other arms, 1 s from
+/// each example file: the estimator frozen or on the equations of motion, the LQR on (either
+/// manifold), the network off, the paper's sgn(s), TD rates in the law, the slow model's law
+/// and computed torque; each keeps a finite state, and the switched-off parts stay at zero.
+/// The LQR runs with R = diag(1e7, 1e6, …): at the paper's R = diag(100, 10, …) it drives
+/// chain3 to a singular mass matrix within 0.5 s, because its τ_f acts on joint 3's tiny
+/// high-frequency inertia (7e-4 kg·m²) through a loop that holds the joints, pushing the modes
+/// the way the design, made with the joints free, does not expect.
+#[test]
+fn every_variant_runs_on_the_other_arms() {
+    for name in ["chain3-w-ann", "chain4-w-ann"] {
+        let path = workspace_root().join(format!("scenarios/examples/{name}.toml"));
+        let base = std::fs::read_to_string(&path)
+            .expect("example")
+            .replace("duration = 10.0", "duration = 1.0");
+        let nominal: f64 = base
+            .lines()
+            .find_map(|l| l.strip_prefix("nominal_payload = "))
+            .and_then(|v| v.split_whitespace().next())
+            .and_then(|v| v.parse().ok())
+            .expect("nominal_payload");
+        let joints = base
+            .lines()
+            .find(|l| l.starts_with("lambda"))
+            .map_or(0, |l| l.matches(',').count() + 1);
+        let r: Vec<String> = (0..joints)
+            .map(|j| if j == 0 { "1e7".into() } else { "1e6".into() })
+            .collect();
+        let lqr_on = base.replace(
+            "[controller.lqr]\nenabled = false",
+            &format!(
+                "[controller.lqr]\nenabled = true\nr = [{}]\nupdate_period = 0.05",
+                r.join(", ")
+            ),
+        );
+        let ct = {
+            let head = base.split("[controller]").next().expect("head").to_string();
+            let tail = base.split("[path]").nth(1).expect("path");
+            let gains = base
+                .lines()
+                .filter(|l| l.starts_with("lambda") || l.starts_with("kv"))
+                .collect::<Vec<_>>()
+                .join("\n");
+            format!(
+                "{head}[controller]\nkind = \"computed-torque\"\nnominal_payload = {nominal:?}\ninverse_dynamics = \"full\"\n{gains}\nrates = \"measured\"\n\n[path]{tail}"
+            )
+        };
+        let variants = [
+            ("frozen", base.replace("kind = \"momentum\"", "kind = \"frozen\"")),
+            ("wrlsm", base.replace("kind = \"momentum\"", "kind = \"wrlsm\"")),
+            ("lqr-eq8", lqr_on.clone()),
+            (
+                "lqr-zero",
+                lqr_on.replace("update_period = 0.05", "update_period = 0.05\nmanifold = \"zero\""),
+            ),
+            (
+                "network-off",
+                base.replace(
+                    "[controller.network]\nenabled = true",
+                    "[controller.network]\nenabled = false",
+                ),
+            ),
+            ("sgn", base.replace("boundary_layer = 0.2", "boundary_layer = 0.0")),
+            // TD rates in the law need TDs faster than the paper's (h0 = 30–40 ms lags chain3's
+            // light joint into chatter) and a velocity gain their lag allows: h0 = 2 ms with
+            // Kv = 200 holds; Kv = 1600 on the light joint diverges.
+            (
+                "td-rates",
+                with_gain(&base, "kv", "200.0", joints)
+                    .replace(
+                    "rates = \"measured\"",
+                    &format!(
+                        "rates = \"td\"\n\n[controller.td]\nstage1_r = [{r}]\nstage1_h0 = [{h}]\nstage2_r = [{r}]\nstage2_h0 = [{h}]",
+                        r = vec!["1e5"; joints].join(", "),
+                        h = vec!["0.002"; joints].join(", ")
+                    ),
+                ),
+            ),
+            // The slow model's law is a velocity gain Λ·M̄rr + Kv on the lightest joint's tiny
+            // high-frequency inertia: at Λ = 20 it diverges within 2 ms at 2 kHz; Λ = 1, Kv = 0.5
+            // holds.
+            (
+                "slow-law",
+                with_gain(&with_gain(&base, "lambda", "1.0", joints), "kv", "0.5", joints)
+                    .replace("inverse_dynamics = \"full\"", "inverse_dynamics = \"slow\""),
+            ),
+            ("computed-torque", ct),
+        ];
+        for (variant, text) in variants {
+            assert_ne!(
+                text, base,
+                "{name} {variant}: the edit must change the file"
+            );
+            let sc = Scenario::from_str(&text, &format!("{name}-{variant}.toml"))
+                .unwrap_or_else(|e| panic!("{name} {variant}: {e}"));
+            let o = run_scenario(&sc, &mut |_, _| {})
+                .unwrap_or_else(|e| panic!("{name} {variant}: {e}"));
+            let tr = &o.trajectory;
+            let last = tr.row(tr.rows() - 1);
+            assert!(last.iter().all(|v| v.is_finite()), "{name} {variant}");
+            let momentum = o.summary.max_abs_momentum().expect("free-floating");
+            assert!(momentum < 1e-6, "{name} {variant}: momenta {momentum:e}");
+            let column_max = |prefix: &str| -> f64 {
+                tr.columns()
+                    .iter()
+                    .filter(|c| {
+                        c.strip_prefix(prefix)
+                            .is_some_and(|k| k.chars().all(|d| d.is_ascii_digit()) && !k.is_empty())
+                    })
+                    .flat_map(|c| tr.column(c).expect("column"))
+                    .fold(0.0, |m, v| f64::max(m, v.abs()))
+            };
+            if matches!(variant, "network-off" | "computed-torque") {
+                assert_eq!(column_max("f_hat"), 0.0, "{name} {variant}");
+            }
+            if !variant.starts_with("lqr") {
+                assert_eq!(column_max("tau_fast"), 0.0, "{name} {variant}");
+            } else {
+                assert!(
+                    column_max("tau_fast") > 0.0,
+                    "{name} {variant}: the LQR acts"
+                );
+            }
+            if matches!(variant, "frozen" | "computed-torque") {
+                let m_hat: Vec<f64> = tr.column("m_hat").expect("m_hat").collect();
+                assert!(m_hat.iter().all(|&m| m == nominal), "{name} {variant}");
+            }
+        }
+    }
+}
