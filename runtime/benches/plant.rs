@@ -80,7 +80,7 @@ fn controller_step(b: divan::Bencher, profile: &str) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join(format!("../scenarios/{profile}/w-ann-dm5.toml"));
     let scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    let period = 1.0 / scenario.control_rate;
+    let period = 1.0 / scenario.run.control_rate;
     let Control::Composite(settings) = config(&scenario).control else {
         panic!("closed loop");
     };
@@ -133,10 +133,10 @@ fn closed_loop_improved_10s(b: divan::Bencher) {
 fn closed_loop_paper_10s_at_5khz(b: divan::Bencher) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/paper/w-ann-dm5.toml");
     let mut scenario = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
-    scenario.control_rate = 5000.0;
-    scenario.samples = 50_000;
-    scenario.output_every = 50;
-    scenario.method = flexarm::numerics::integrator::Method::Rk4 { substeps: 1 };
+    scenario.run.control_rate = 5000.0;
+    scenario.run.samples = 50_000;
+    scenario.run.output_every = 50;
+    scenario.run.method = flexarm::numerics::integrator::Method::Rk4 { substeps: 1 };
     let config = config(&scenario);
     b.bench(|| {
         Shen2023

@@ -34,7 +34,7 @@ fn torque_rate(o: &Outcome, rate: f64) -> f64 {
 fn paper_scenarios_are_stable_for_10_s_at_both_payloads() {
     for name in ["w-ann-dm5", "w-ann-dm0.5"] {
         let mut sc = scenario(&format!("scenarios/paper/{name}.toml"));
-        sc.output_every = 1;
+        sc.run.output_every = 1;
         let o = run(&sc);
         let s = &o.summary;
         assert!(
@@ -48,7 +48,7 @@ fn paper_scenarios_are_stable_for_10_s_at_both_payloads() {
         );
         // A sampled loop that has gone unstable chatters at 1e4–1e6 N·m/s (2.25 kHz, W-ANN, ΔM = 5);
         // a stable one moves its torque at tens of N·m/s once the start-up is over.
-        let rate = torque_rate(&o, sc.control_rate);
+        let rate = torque_rate(&o, sc.run.control_rate);
         assert!(
             rate < 1000.0,
             "{name}: torque changes at {rate} N·m/s in the second half"
@@ -59,11 +59,11 @@ fn paper_scenarios_are_stable_for_10_s_at_both_payloads() {
 #[test]
 fn the_loop_is_unstable_below_the_chosen_rate() {
     let mut sc = scenario("scenarios/paper/w-ann-dm5.toml");
-    sc.control_rate = 2000.0;
-    sc.samples = 20_000;
-    sc.output_every = 1;
+    sc.run.control_rate = 2000.0;
+    sc.run.samples = 20_000;
+    sc.run.output_every = 1;
     let o = run(&sc);
-    let rate = torque_rate(&o, sc.control_rate);
+    let rate = torque_rate(&o, sc.run.control_rate);
     assert!(
         rate > 1e4,
         "at 2 kHz the paper's law should chatter, torque rate {rate}"
@@ -73,8 +73,8 @@ fn the_loop_is_unstable_below_the_chosen_rate() {
 #[test]
 fn closed_loop_runs_are_deterministic() {
     let mut sc = scenario("scenarios/paper/w-ann-dm0.5.toml");
-    sc.samples = 2500;
-    sc.duration = 1.0;
+    sc.run.samples = 2500;
+    sc.run.duration = 1.0;
     let (a, b) = (run(&sc), run(&sc));
     assert_eq!(a.trajectory.to_csv(), b.trajectory.to_csv());
 }
@@ -82,8 +82,8 @@ fn closed_loop_runs_are_deterministic() {
 #[test]
 fn trajectory_has_the_controller_columns() {
     let mut sc = scenario("scenarios/paper/w-ann-dm5.toml");
-    sc.samples = 250;
-    sc.duration = 0.1;
+    sc.run.samples = 250;
+    sc.run.duration = 0.1;
     let o = run(&sc);
     let csv = o.trajectory.to_csv();
     let header = csv.lines().next().expect("header");
@@ -185,8 +185,8 @@ fn variants_run() {
 #[test]
 fn summary_counts_the_estimators_updates() {
     let mut sc = scenario("scenarios/paper/w-ann-dm5.toml");
-    sc.samples = 1000;
-    sc.duration = 0.4;
+    sc.run.samples = 1000;
+    sc.run.duration = 0.4;
     let c = run(&sc).summary.controller_counters;
     let get = |k: &str| *c.get(k).unwrap_or_else(|| panic!("{k} in {c:?}"));
     assert_eq!(
@@ -198,7 +198,7 @@ fn summary_counts_the_estimators_updates() {
     );
     assert_eq!(get("estimator_skipped_non_finite"), 0);
     let mut frozen = scenario("scenarios/paper/ann-dm5.toml");
-    frozen.samples = 25;
-    frozen.duration = 0.01;
+    frozen.run.samples = 25;
+    frozen.run.duration = 0.01;
     assert!(run(&frozen).summary.controller_counters.is_empty());
 }

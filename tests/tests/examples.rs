@@ -38,7 +38,8 @@ impl Run {
 
 fn run(sc: &Scenario) -> Run {
     let outcome = run_scenario(sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
-    let metrics = metrics(&outcome.trajectory, sc.payload, 0.0).unwrap_or_else(|e| panic!("{e}"));
+    let metrics =
+        metrics(&outcome.trajectory, sc.run.payload, 0.0).unwrap_or_else(|e| panic!("{e}"));
     Run { metrics, outcome }
 }
 

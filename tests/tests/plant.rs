@@ -4,7 +4,7 @@
 use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
 use flexarm::numerics::integrator::Method;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::{Failure, Outcome, SimError};
+use flexarm::sim::engine::{Control, Failure, Outcome, SimError};
 use flexarm_registry::run_scenario;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm_tests::workspace_root;
@@ -23,7 +23,7 @@ fn simulate(sc: &Scenario) -> Outcome {
 #[test]
 fn momentum_stays_zero_under_sinusoidal_torques() {
     let mut sc = scenario("scenarios/open-loop/sinusoid.toml");
-    sc.method = Method::DormandPrince {
+    sc.run.method = Method::DormandPrince {
         rtol: 1e-10,
         atol: 1e-14,
     };
@@ -36,7 +36,13 @@ fn momentum_stays_zero_under_sinusoidal_torques() {
 #[test]
 fn energy_is_conserved_in_free_vibration() {
     let sc = scenario("scenarios/open-loop/free-vibration.toml");
-    assert!(sc.zero_momentum && matches!(sc.input, flexarm::sim::open_loop::Input::Zero));
+    assert!(
+        sc.run.zero_momentum
+            && matches!(
+                sc.run.control,
+                Control::OpenLoop(flexarm::sim::open_loop::Input::Zero)
+            )
+    );
     let s = simulate(&sc).summary;
     assert!(
         s.max_abs_energy_change < 1e-9 * s.energy_initial,
@@ -70,10 +76,10 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 fn rk4_converges_at_fourth_order_to_the_adaptive_solution() {
     let at_rate = |rate: f64, method: Method| {
         let mut sc = scenario("scenarios/open-loop/sinusoid.toml");
-        sc.control_rate = rate;
-        sc.samples = (sc.duration * rate).round() as usize;
-        sc.output_every = sc.samples;
-        sc.method = method;
+        sc.run.control_rate = rate;
+        sc.run.samples = (sc.run.duration * rate).round() as usize;
+        sc.run.output_every = sc.run.samples;
+        sc.run.method = method;
         final_state(&sc)
     };
     let reference = at_rate(
@@ -218,7 +224,7 @@ fn identical_runs_give_identical_trajectories() {
 #[test]
 fn modal_damping_dissipates_energy() {
     let mut sc = scenario("scenarios/open-loop/free-vibration.toml");
-    sc.damping = vec![0.02; 4];
+    sc.run.damping = vec![0.02; 4];
     let o = simulate(&sc);
     let energy: Vec<f64> = o.trajectory.column("energy").expect("energy").collect();
     for w in energy.windows(2) {

@@ -221,7 +221,7 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         }
     };
     let bar = if std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::new(scenario.samples as u64)
+        indicatif::ProgressBar::new(scenario.run.samples as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };

@@ -83,26 +83,26 @@ fn job(profile: &str, run: String, path: &Path, shorten: Option<f64>) -> Result<
     let model = flexarm_registry::find(&sc.model)
         .ok_or_else(|| sc.error("model", flexarm_registry::unknown(&sc.model)))?;
     if let Some(d) = shorten {
-        let samples = ((d.min(sc.duration)) * sc.control_rate).round() as usize;
+        let samples = ((d.min(sc.run.duration)) * sc.run.control_rate).round() as usize;
         if samples == 0 {
             return Err(sc.error(
                 "duration",
                 format!(
                     "--duration {} s is shorter than one control period (1/{} s)",
                     number(d),
-                    sc.control_rate
+                    sc.run.control_rate
                 ),
             ));
         }
-        sc.duration = samples as f64 / sc.control_rate;
-        sc.samples = samples;
+        sc.run.duration = samples as f64 / sc.run.control_rate;
+        sc.run.samples = samples;
     }
     let config = sc.run_config(&model.shape(), model.coordinates())?;
     Ok(Job {
         profile: profile.to_string(),
         run,
         file: sc.file.clone(),
-        payload: sc.payload,
+        payload: sc.run.payload,
         model,
         config,
     })

@@ -103,7 +103,7 @@ pub(super) fn settings(
         0.0,
         1e3,
     )?;
-    let period = 1.0 / sc.control_rate;
+    let period = 1.0 / sc.run.control_rate;
     let td = td(&ck, c.td.as_ref(), period)?;
     let (estimator, estimator_every) = match (&c.estimator, computed_torque) {
         (Some(est), false) => estimator(&ck, est, nominal, shape)?,
@@ -180,7 +180,7 @@ fn td(ck: &Check, raw: Option<&RawTd>, period: f64) -> Result<Vec<CascadeParams>
                 format!(
                     "joint {}: {err} (control_rate = {} Hz)",
                     i + 1,
-                    ck.sc.control_rate
+                    ck.sc.run.control_rate
                 ),
             )
         })?;

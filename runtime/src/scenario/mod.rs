@@ -37,30 +37,9 @@ pub struct Scenario {
     pub description: String,
     /// Model name (`shen2023`, …).
     pub model: String,
-    /// Simulated time (s).
-    pub duration: f64,
-    /// Control (sample) rate (Hz): inputs are held between samples.
-    pub control_rate: f64,
-    /// Samples between output rows.
-    pub output_every: usize,
-    /// Number of control samples in the run.
-    pub samples: usize,
-    /// True payload mass (kg).
-    pub payload: f64,
-    /// Modal damping ratios, one per modal coordinate (empty: undamped).
-    pub damping: Vec<f64>,
-    /// Joint disturbance ξ.
-    pub disturbance: Disturbance,
-    /// Integrator.
-    pub method: Method,
-    /// Initial ζ (empty: zero).
-    pub zeta: Vec<f64>,
-    /// Initial ζ̇ (empty: zero).
-    pub zeta_dot: Vec<f64>,
-    /// Replace the base velocities so that the initial momentum is zero.
-    pub zero_momentum: bool,
-    /// Torque input (open loop; absent when a controller is present).
-    pub input: Input,
+    /// The run the file describes, open loop ([`Scenario::run_config`] adds the controller
+    /// once the model's shape is known).
+    pub run: RunConfig,
     controller: Option<RawController>,
     path: Option<RawPath>,
 }
@@ -135,18 +114,21 @@ impl Scenario {
             text: text.to_string(),
             description: raw.description.unwrap_or_default(),
             model: raw.model,
-            duration: timing.duration,
-            control_rate: timing.control_rate,
-            output_every: timing.output_every,
-            samples: timing.samples,
-            payload,
-            damping,
-            disturbance,
-            method,
-            zeta,
-            zeta_dot,
-            zero_momentum: initial.zero_momentum.unwrap_or(false),
-            input,
+            run: RunConfig {
+                label: file.to_string(),
+                duration: timing.duration,
+                control_rate: timing.control_rate,
+                output_every: timing.output_every,
+                samples: timing.samples,
+                payload,
+                damping,
+                disturbance,
+                method,
+                zeta,
+                zeta_dot,
+                zero_momentum: initial.zero_momentum.unwrap_or(false),
+                control: Control::OpenLoop(input),
+            },
             controller: raw.controller,
             path: raw.path,
         })
@@ -181,33 +163,20 @@ impl Scenario {
     /// the controller's unset fields at their documented defaults.
     pub fn run_config(&self, shape: &Shape, names: &[&str]) -> Result<RunConfig, InputError> {
         self.check_model(shape, names)?;
-        let control = match &self.controller {
-            None => Control::OpenLoop(self.input.clone()),
-            Some(c) => Control::Composite(Box::new(controller::settings(self, c, shape)?)),
-        };
-        Ok(RunConfig {
-            label: self.file.clone(),
-            duration: self.duration,
-            control_rate: self.control_rate,
-            output_every: self.output_every,
-            samples: self.samples,
-            payload: self.payload,
-            damping: self.damping.clone(),
-            disturbance: self.disturbance,
-            method: self.method,
-            zeta: self.zeta.clone(),
-            zeta_dot: self.zeta_dot.clone(),
-            zero_momentum: self.zero_momentum,
-            control,
-        })
+        let mut config = self.run.clone();
+        if let Some(c) = &self.controller {
+            config.control = Control::Composite(Box::new(controller::settings(self, c, shape)?));
+        }
+        Ok(config)
     }
 
     /// Checks the vector lengths against the model's shape (`names`: its coordinates).
     fn check_model(&self, shape: &Shape, names: &[&str]) -> Result<(), InputError> {
         let dof = shape.dof;
+        let run = &self.run;
         for (field, v) in [
-            ("initial.zeta", &self.zeta),
-            ("initial.zeta_dot", &self.zeta_dot),
+            ("initial.zeta", &run.zeta),
+            ("initial.zeta_dot", &run.zeta_dot),
         ] {
             if !v.is_empty() && v.len() != dof {
                 return Err(self.error(
@@ -216,17 +185,20 @@ impl Scenario {
                 ));
             }
         }
-        if !self.damping.is_empty() && self.damping.len() != shape.modes {
+        if !run.damping.is_empty() && run.damping.len() != shape.modes {
             return Err(self.error(
                 "plant.damping",
                 format!(
                     "needs {} damping ratios (one per modal coordinate), got {}",
                     shape.modes,
-                    self.damping.len()
+                    run.damping.len()
                 ),
             ));
         }
-        if let Some((n, field)) = self.input.joints() {
+        if let Some((n, field)) = match &run.control {
+            Control::OpenLoop(input) => input.joints(),
+            Control::Composite(_) => None,
+        } {
             if n != shape.joints {
                 return Err(self.error(
                     field,
@@ -234,7 +206,7 @@ impl Scenario {
                 ));
             }
         }
-        if self.zero_momentum && !shape.free_floating {
+        if run.zero_momentum && !shape.free_floating {
             return Err(self.error(
                 "initial.zero_momentum",
                 format!(
