@@ -240,3 +240,24 @@ fn modal_damping_dissipates_energy() {
         "2 % damping over 10 s removes energy: {energy:?}"
     );
 }
+
+#[test]
+fn sample_instants_are_k_over_f_exactly() {
+    // k·(1/f) would give 0.030000000000000002 at k = 3 and f = 100 Hz; t = k/f is the double
+    // nearest the instant, so the trajectory prints it as written.
+    let mut sc = scenario("scenarios/open-loop/sinusoid.toml");
+    sc.run.samples = (0.2 * sc.run.control_rate) as usize;
+    sc.run.duration = 0.2;
+    let o = simulate(&sc);
+    let every = sc.run.output_every as f64;
+    for (i, t) in o.trajectory.column("t").expect("t").enumerate() {
+        assert_eq!(t, i as f64 * every / sc.run.control_rate, "row {i}");
+    }
+    let csv = o.trajectory.to_csv();
+    assert!(
+        csv.lines().any(|l| l.starts_with("0.03,")),
+        "{}",
+        &csv[..200]
+    );
+    assert!(!csv.contains("0.030000000000000002"));
+}

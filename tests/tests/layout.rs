@@ -1,0 +1,77 @@
+//! The runtime's layout holds what ARCHITECTURE.md says: the library `flexarm` carries no CLI,
+//! plotting or progress-bar crate, and its modules depend downwards only (no import cycle).
+
+use flexarm_tests::workspace_root;
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+/// The runtime's modules, lowest first: each may name only modules before it.
+const LAYERS: [&str; 7] = [
+    "numerics", "model", "dynamics", "control", "sim", "scenario", "catalog",
+];
+
+#[test]
+fn the_library_links_no_cli_plotting_or_progress_crate() {
+    let manifest = std::fs::read_to_string(workspace_root().join("runtime/Cargo.toml"))
+        .expect("runtime/Cargo.toml");
+    let manifest: toml::Table = manifest.parse().expect("TOML");
+    let deps = manifest["dependencies"].as_table().expect("[dependencies]");
+    for banned in ["clap", "plotters", "indicatif", "image"] {
+        assert!(
+            !deps.contains_key(banned),
+            "runtime/Cargo.toml depends on {banned}"
+        );
+    }
+    assert!(
+        deps.contains_key("nalgebra"),
+        "the check reads the real table: {deps:?}"
+    );
+}
+
+/// The Rust files of `path`: the file itself, or every one below the directory.
+fn sources(path: &Path, out: &mut Vec<PathBuf>) {
+    if path.is_dir() {
+        for entry in std::fs::read_dir(path).expect("dir").flatten() {
+            sources(&entry.path(), out);
+        }
+    } else if path.is_file() && path.extension().is_some_and(|e| e == "rs") {
+        out.push(path.to_path_buf());
+    }
+}
+
+/// The `crate::<module>` names in `text` (comments included: a doc link is a dependency too;
+/// `$crate::` in macros is not a use).
+fn references(text: &str, out: &mut BTreeSet<String>) {
+    for (i, _) in text.match_indices("crate::") {
+        let name: String = text[i + "crate::".len()..]
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+            .collect();
+        if !text[..i].ends_with('$') && !name.is_empty() {
+            out.insert(name);
+        }
+    }
+}
+
+#[test]
+fn runtime_modules_depend_downwards_only() {
+    let src = workspace_root().join("runtime/src");
+    for (level, module) in LAYERS.iter().enumerate() {
+        let mut files = Vec::new();
+        sources(&src.join(module), &mut files);
+        sources(&src.join(format!("{module}.rs")), &mut files);
+        assert!(!files.is_empty(), "no module {module}");
+        let mut used = BTreeSet::new();
+        for f in &files {
+            references(&std::fs::read_to_string(f).expect("source"), &mut used);
+        }
+        for name in used {
+            if let Some(other) = LAYERS.iter().position(|m| *m == name) {
+                assert!(
+                    other <= level,
+                    "runtime module {module} uses crate::{name}, which sits above it ({LAYERS:?})"
+                );
+            }
+        }
+    }
+}
