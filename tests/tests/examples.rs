@@ -469,3 +469,60 @@ fn every_variant_runs_on_the_other_arms() {
         }
     }
 }
+
+/// The one-joint arm (models/one_link.toml) closes the loop along a sinusoid: the per-joint
+/// settings, the network's input (θ0, θ1) and the LQR on its two modes at one joint.
+#[test]
+fn one_joint_arm_tracks_a_sinusoid() {
+    let text = r#"
+model = "one_link"
+duration = 4.0
+control_rate = 2000.0
+
+[plant]
+payload = 1.0
+
+[integrator]
+kind = "rk4"
+substeps = 2
+
+[controller]
+kind = "composite"
+nominal_payload = 0.2
+inverse_dynamics = "full"
+lambda = [20.0]
+kv = [400.0]
+boundary_layer = 0.2
+rates = "measured"
+
+[controller.estimator]
+kind = "momentum"
+
+[controller.network]
+enabled = true
+centre_range = [-0.5, 0.5]
+width_range = [0.3, 0.6]
+
+[controller.lqr]
+enabled = true
+r = [1e6]
+
+[path]
+kind = "sinusoid"
+amplitude = [0.3]
+frequency = [0.25]
+phase = [0.0]
+"#;
+    let r = run(&Scenario::from_str(text, "one_link.toml").unwrap_or_else(|e| panic!("{e}")));
+    never_leaves_the_band(&r.metrics);
+    finds_the_payload(&r.metrics, 0.5, 0.02);
+    momentum_below_1e_6(&r.outcome);
+    assert_eq!(r.metrics.track_settle_s.len(), 1);
+    let tau_fast: f64 = r
+        .outcome
+        .trajectory
+        .column("tau_fast1")
+        .expect("tau_fast1")
+        .fold(0.0, |m, v| f64::max(m, v.abs()));
+    assert!(tau_fast > 0.0, "the LQR acts");
+}

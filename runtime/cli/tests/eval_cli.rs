@@ -182,3 +182,38 @@ fn non_numbers_and_non_finite_values_are_rejected() {
         "q22",
     );
 }
+
+#[test]
+fn payload_adds_m_and_h_at_that_mass() {
+    let rows = |v: &serde_json::Value, key: &str| -> Vec<Vec<f64>> {
+        serde_json::from_value(v[key].clone()).unwrap_or_else(|e| panic!("{key}: {e}"))
+    };
+    let args = [
+        "eval",
+        "--model",
+        "shen2023",
+        "--zeta",
+        ZETA,
+        "--zeta-dot",
+        ZETA_DOT,
+    ];
+    let without: serde_json::Value =
+        serde_json::from_slice(&flexarm(&args).stdout).expect("one JSON object");
+    assert!(without.get("M").is_none() && without.get("payload").is_none());
+    let out = flexarm(&[&args[..], &["--payload", "6"]].concat());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    assert_eq!(json["payload"], 6.0);
+    for (full, base, regressor) in [("M", "M0", "Cm"), ("H", "H0", "CH")] {
+        let (f, a, b) = (rows(&json, full), rows(&json, base), rows(&json, regressor));
+        for i in 0..paper::DOF {
+            for j in 0..paper::DOF {
+                assert_eq!(f[i][j], a[i][j] + 6.0 * b[i][j], "{full}[{i}][{j}]");
+            }
+        }
+    }
+}

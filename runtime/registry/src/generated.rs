@@ -4,6 +4,7 @@ flexarm::register_models! {
     Chain3 => flexarm_model_chain3, "chain3";
     Chain4 => flexarm_model_chain4, "chain4";
     Fixed2 => flexarm_model_fixed2, "fixed2";
+    OneLink => flexarm_model_one_link, "one_link";
     Rigid2 => flexarm_model_rigid2, "rigid2";
     Shen2023 => flexarm_model_shen2023, "shen2023";
 }
@@ -15,6 +16,7 @@ macro_rules! for_each_model {
         $mac!($crate::Chain3, "chain3");
         $mac!($crate::Chain4, "chain4");
         $mac!($crate::Fixed2, "fixed2");
+        $mac!($crate::OneLink, "one_link");
         $mac!($crate::Rigid2, "rigid2");
         $mac!($crate::Shen2023, "shen2023");
     };
