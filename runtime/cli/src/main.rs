@@ -206,27 +206,13 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         };
         return bad_argument(arg, out, &why, allowed);
     }
-    let model = match find_model(&scenario.model) {
-        Ok(m) => m,
-        Err(why) => {
-            eprintln!("error: {}", scenario.error("model", why));
-            return ExitCode::from(2);
-        }
-    };
-    let config = match scenario.run_config(&model.shape(), model.coordinates()) {
-        Ok(c) => c,
-        Err(e) => {
-            eprintln!("error: {e}");
-            return ExitCode::from(2);
-        }
-    };
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(scenario.run.samples as u64)
     } else {
         indicatif::ProgressBar::hidden()
     };
     let mut progress = |done: usize, _total: usize| bar.set_position(done as u64);
-    let result = model.run(&config, &mut progress);
+    let result = flexarm_registry::run_scenario(&scenario, &mut progress);
     bar.finish_and_clear();
     let outcome = match result {
         Err(e @ (SimError::Input(_) | SimError::Mismatch { .. })) => {

@@ -90,14 +90,4 @@ impl Shape {
             free_floating: M::FREE_FLOATING,
         }
     }
-
-    /// Index of joint angle θ(i+1) in ζ.
-    pub fn joint(&self, i: usize) -> usize {
-        self.base + i
-    }
-
-    /// Index of modal coordinate `j` (in ζ order) in ζ.
-    pub fn mode(&self, j: usize) -> usize {
-        self.base + self.joints + j
-    }
 }

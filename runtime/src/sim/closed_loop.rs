@@ -156,9 +156,9 @@ pub fn run<
     match &config.control {
         Control::OpenLoop(input) => run_with(config, &plant, &mut OpenLoop(input), progress),
         Control::Composite(settings) => {
-            super::engine::check_config::<M, N>(config)?;
+            // A ζ(0) of the wrong length is refused by `run_with` before the first step.
             let mut zeta0 = [0.0; N];
-            if !config.zeta.is_empty() {
+            if config.zeta.len() == N {
                 zeta0.copy_from_slice(&config.zeta);
             }
             let controller =
