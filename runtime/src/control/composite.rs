@@ -11,7 +11,7 @@
 use super::payload_estimator::{regression_rows, PayloadEstimator, Regression, RegressionBuffers};
 use super::rbf_network::{RbfLayout, RbfNetwork};
 use super::settings::{ControllerSettings, InverseDynamics, LqrSettings, Manifold, Startup};
-use super::tracking_differentiator::CascadedTd;
+use super::tracking_differentiator::{CascadedTd, TdError};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace, SingularPerturbation};
 use crate::model::GeneratedModel;
 use crate::numerics::riccati::{solve_care, solve_care_warm, CareSolution, RiccatiError};
@@ -61,6 +61,9 @@ pub enum ControlError {
         /// Values given.
         got: usize,
     },
+    /// A tracking differentiator that cannot run at the control period.
+    #[error("tracking differentiator: {0}")]
+    Td(#[from] TdError),
     /// A setting the model cannot support.
     #[error("{0}")]
     Unsupported(&'static str),
@@ -179,8 +182,7 @@ impl<
             } else {
                 0
             };
-            let mut td = CascadedTd::new(settings.td[k], settings.period)
-                .map_err(|_| ControlError::Unsupported("TD filter factor below the period"))?;
+            let mut td = CascadedTd::new(settings.td[k], settings.period)?;
             td.reset(z, 0.0, 0.0);
             tds.push(td);
         }
