@@ -53,6 +53,10 @@ pub struct Matrices {
     pub c0: Vec<ExprId>,
     /// Their payload regressor CH·ζ̇.
     pub cc: Vec<ExprId>,
+    /// Payload point rp, [x, y].
+    pub rp: Vec<ExprId>,
+    /// Its Jacobian Jp = ∂rp/∂ζ, [axis][coordinate].
+    pub jp: Vec<Vec<ExprId>>,
 }
 
 /// Symbolic dynamics of one model.
@@ -83,6 +87,10 @@ pub struct Dynamics {
     pub c0: Vec<ExprId>,
     /// CH·ζ̇.
     pub cc: Vec<ExprId>,
+    /// Payload point rp(ζ) = [x, y] (inertial frame; a fixed base's mount frame), expanded.
+    pub payload_position: Vec<ExprId>,
+    /// Its Jacobian Jp = ∂rp/∂ζ, 2 × N, `[axis][coordinate]`: Cm = Jpᵀ Jp.
+    pub payload_jacobian: Vec<Vec<ExprId>>,
     /// Diagonal of K.
     pub stiffness: Vec<f64>,
     /// Modes of each link.
@@ -92,7 +100,8 @@ pub struct Dynamics {
 }
 
 impl Dynamics {
-    /// Derives M0, Cm, their partial derivatives, H0, CH and K for a model.
+    /// Derives M0, Cm, their partial derivatives, H0, CH, K, and the payload point rp with
+    /// its Jacobian Jp for a model.
     pub fn derive(model: &Model) -> Dynamics {
         let mut s = ExprStore::new();
         let names = model.coordinate_names();
@@ -196,6 +205,7 @@ impl Dynamics {
             .links
             .iter()
             .all(|l| l.boundary != Boundary::Rigid || l.modes == 0));
+        let payload_terms = joint.clone();
         bodies.push(Body {
             terms: joint,
             gram: point_gram(1.0),
@@ -264,6 +274,8 @@ impl Dynamics {
             ch: mat(&mut s, &ch),
             c0: vec![],
             cc: vec![],
+            rp: vec![],
+            jp: vec![],
         };
         // The forces are quadratic in ζ̇: nest by the rates first.
         let rates: Vec<SymId> = zeta_dot
@@ -275,6 +287,24 @@ impl Dynamics {
         nested.c0 = c0.iter().map(|&e| s.horner(e)).collect();
         nested.cc = cc.iter().map(|&e| s.horner(e)).collect();
         s.set_horner_preferred(&[]);
+        // The payload point rp = r0 + R(θ0)(l0, 0) + Σi R(αi)(li, Σj φij(li) qij) (a fixed
+        // base starts at (l0, 0)) and its Jacobian Jp = ∂rp/∂ζ. Derived last, so that the
+        // expressions above keep their ids, hence their canonical term order and emitted code.
+        let payload_position = point_position(&mut s, &payload_terms, &frame_angles);
+        let payload_jacobian: Vec<Vec<ExprId>> = payload_position
+            .iter()
+            .map(|&r| {
+                zeta.iter()
+                    .map(|&z| {
+                        let k = s.as_symbol(z).expect("symbol");
+                        let d = s.diff(r, k);
+                        s.expand(d)
+                    })
+                    .collect()
+            })
+            .collect();
+        nested.rp = payload_position.iter().map(|&e| s.horner(e)).collect();
+        nested.jp = mat(&mut s, &payload_jacobian);
         Dynamics {
             store: s,
             names,
@@ -289,6 +319,8 @@ impl Dynamics {
             ch,
             c0,
             cc,
+            payload_position,
+            payload_jacobian,
             stiffness,
             link_modes,
             nested,
@@ -346,6 +378,36 @@ fn beam_gram(rho: f64, lm: &LinkModes) -> Box<dyn Fn(Shape, Shape) -> f64> {
             _ => unreachable!("shapes are ordered"),
         }
     })
+}
+
+/// `Σ R(α_f)·v` of a point given as terms (shape 1), expanded to a sum of monomials.
+fn point_position(s: &mut ExprStore, terms: &[Term], frames: &[Vec<ExprId>]) -> Vec<ExprId> {
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for t in terms {
+        debug_assert_eq!(t.shape, Shape::One, "a point has only the constant shape");
+        let [vx, vy] = t.v;
+        if frames[t.frame].is_empty() {
+            xs.push((vx, 1.0));
+            ys.push((vy, 1.0));
+            continue;
+        }
+        let angle = relative_angle(s, &[], &frames[t.frame]);
+        let (cos, sin) = (s.cos(angle), s.sin(angle));
+        // R(α)(vx, vy) = (cos α vx − sin α vy, sin α vx + cos α vy).
+        let terms = [
+            (s.mul2(cos, vx), s.mul2(sin, vy)),
+            (s.mul2(sin, vx), s.mul2(cos, vy)),
+        ];
+        xs.extend([(terms[0].0, 1.0), (terms[0].1, -1.0)]);
+        ys.extend([(terms[1].0, 1.0), (terms[1].1, 1.0)]);
+    }
+    [xs, ys]
+        .iter()
+        .map(|ops| {
+            let sum = s.linear(ops);
+            s.expand(sum)
+        })
+        .collect()
 }
 
 /// `∂r/∂ζk` of a position given as terms.
@@ -491,6 +553,7 @@ mod tests {
                 joint_offset: 0.4,
             },
             links,
+            max_payload: None,
         }
     }
 
@@ -548,5 +611,51 @@ mod tests {
         assert!(close(value(&d, d.cm[0][1], &z), l * lm.tip));
         assert!(close(value(&d, d.cm[1][1], &z), lm.tip * lm.tip));
         assert_eq!(d.stiffness, vec![0.0, 10.0 * lm.beta.powi(4) * l]);
+    }
+
+    #[test]
+    fn fixed_base_cantilever_payload_point() {
+        let link = Link {
+            length: 2.0,
+            density: 1.5,
+            flexural_rigidity: 10.0,
+            boundary: Boundary::ClampedFree,
+            modes: 1,
+            hub_mass: 0.0,
+        };
+        let d = Dynamics::derive(&fixed(vec![link]));
+        let tip = d.link_modes[0].modes[0].tip;
+        assert!((tip - 2.0).abs() < 1e-12, "φ(l) = +2 for the first mode");
+        let (theta, q, l, l0) = (0.7f64, 0.2, 2.0, 0.4);
+        let z = [theta, q];
+        let (s, c) = theta.sin_cos();
+        let close = |a: f64, b: f64| (a - b).abs() < 1e-13 * b.abs().max(1.0);
+        // rp = (l0, 0) + R(θ1)(l, φ(l) q) in the mount's frame.
+        let u = tip * q;
+        let rp = [l0 + c * l - s * u, s * l + c * u];
+        // ∂rp/∂θ1 = R(θ1)(−φ(l) q, l), ∂rp/∂q = R(θ1)(0, φ(l)).
+        let jp = [[-s * l - c * u, -s * tip], [c * l - s * u, c * tip]];
+        // The canonical expressions (listed in snapshots) and the nested ones (emitted).
+        for (position, jacobian) in [
+            (&d.payload_position, &d.payload_jacobian),
+            (&d.nested.rp, &d.nested.jp),
+        ] {
+            for axis in 0..2 {
+                assert!(close(value(&d, position[axis], &z), rp[axis]));
+                for (k, &want) in jp[axis].iter().enumerate() {
+                    assert!(
+                        close(value(&d, jacobian[axis][k], &z), want),
+                        "Jp[{axis}][{k}]"
+                    );
+                }
+            }
+        }
+        // Cm = Jpᵀ Jp.
+        for i in 0..2 {
+            for j in 0..2 {
+                let jtj = jp[0][i] * jp[0][j] + jp[1][i] * jp[1][j];
+                assert!(close(value(&d, d.cm[i][j], &z), jtj), "Cm[{i}][{j}]");
+            }
+        }
     }
 }

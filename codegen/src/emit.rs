@@ -30,6 +30,10 @@ enum Entries<'a> {
     Vector(&'a [ExprId]),
     Matrix(&'a [Vec<ExprId>]),
     Partials(&'a [Vec<Vec<ExprId>>]),
+    /// A short array returned by value, `[f64; len]` (not an argument).
+    Returned(&'a [ExprId]),
+    /// Rows of DOF entries, `&mut [[f64; DOF]; rows]`.
+    Rows(&'a [Vec<ExprId>]),
 }
 
 /// Generates the crate for `model`; `source` is the model path as written in the header.
@@ -52,6 +56,11 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
             "cc",
             count(dynamics, &angles, std::slice::from_ref(&dynamics.nested.cc)),
         ),
+        (
+            "rp",
+            count(dynamics, &angles, std::slice::from_ref(&dynamics.nested.rp)),
+        ),
+        ("Jp", count(dynamics, &angles, &dynamics.nested.jp)),
     ];
     let n = lit(dynamics.dof());
     let na = lit(angles.len());
@@ -70,6 +79,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         String::new(),
         format!(" Coordinates ζ = [{}].", names.join(", ")),
         " The payload mass m enters linearly: M = M0 + m·Cm, H = H0 + m·CH.".to_string(),
+        " The payload point rp(ζ) and its Jacobian Jp = ∂rp/∂ζ give Cm = Jpᵀ Jp.".to_string(),
     ];
     let lib_rs: String = header_lines
         .iter()
@@ -156,6 +166,46 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         false,
         &[Output { name: "dm0", entries: Entries::Partials(&dynamics.nested.dm0) }, Output { name: "dcm", entries: Entries::Partials(&dynamics.nested.dcm) }],
     );
+    let (mount, start) = if model.is_free_floating() {
+        ("", "r0 + R(θ0)(l0, 0)")
+    } else {
+        (", the fixed base's mount at the origin", "(l0, 0)")
+    };
+    let position_doc = format!(
+        " Payload point r_p(ζ) in the inertial frame{mount} (m) (docs/model.md §2): the last \
+         link's end point `{start} + Σi R(αi)(li, Σj φij(li) qij)`, lengths in \
+         [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links)."
+    );
+    let position = emit_function(
+        dynamics,
+        &angles,
+        quote!(payload_position),
+        &position_doc,
+        false,
+        &[Output {
+            name: "rp",
+            entries: Entries::Returned(&dynamics.nested.rp),
+        }],
+    );
+    let jacobian = emit_function(
+        dynamics,
+        &angles,
+        quote!(payload_jacobian),
+        " J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.",
+        false,
+        &[Output {
+            name: "jp",
+            entries: Entries::Rows(&dynamics.nested.jp),
+        }],
+    );
+    let max_payload = match model.max_payload {
+        Some(m) => float(m),
+        None => quote!(f64::INFINITY),
+    };
+    let max_payload_doc = match model.max_payload {
+        Some(_) => " Largest payload mass the model file allows (kg): its `[payload] max_mass`.",
+        None => " Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.",
+    };
     let stiffness = dynamics.stiffness.iter().map(|&k| float(k));
     let coordinate_names = names.iter().map(|s| s.as_str());
     let angle_indices = dynamics.angle_indices.iter().map(|&i| lit(i));
@@ -197,6 +247,8 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         pub const FREE_FLOATING: bool = #free;
         /// Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi βij⁴ li.
         pub const STIFFNESS: [f64; DOF] = [#(#stiffness),*];
+        #[doc = #max_payload_doc]
+        pub const MAX_PAYLOAD: f64 = #max_payload;
 
         #[doc = #trig_doc]
         #[derive(Copy, Clone, Debug, PartialEq)]
@@ -220,6 +272,8 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         #coriolis
         #forces
         #partials
+        #position
+        #jacobian
         #modal
         #params
     };
@@ -386,7 +440,12 @@ fn emit_function(
                     pending.push((out.name, vec![i], e));
                 }
             }
-            Entries::Matrix(m) => {
+            Entries::Returned(v) => {
+                for (i, &e) in v.iter().enumerate() {
+                    pending.push((out.name, vec![i], e));
+                }
+            }
+            Entries::Matrix(m) | Entries::Rows(m) => {
                 // Every entry is written once, zeros included: no clearing pass.
                 for (i, row) in m.iter().enumerate() {
                     for (j, &e) in row.iter().enumerate() {
@@ -441,7 +500,19 @@ fn emit_function(
             body.push(quote! { *#ident = [[[0.0; DOF]; DOF]; DOF]; });
         }
     }
+    // A returned output (at most one) is the function's value, not an argument.
+    let mut returned = outputs.iter().filter_map(|o| match o.entries {
+        Entries::Returned(v) => Some((o.name, v.len())),
+        _ => None,
+    });
+    let (returned, more) = (returned.next(), returned.next());
+    assert!(more.is_none(), "at most one returned output");
+    let mut result: Vec<&TokenStream> = Vec::new();
     for (out, idx, e) in &assigns {
+        if returned.is_some_and(|(name, _)| name == *out) {
+            result.push(e);
+            continue;
+        }
         let ident = format_ident!("{}", out);
         let idx = idx.iter().map(|&i| lit(i));
         body.push(quote! { #ident #([#idx])* = #e; });
@@ -456,14 +527,26 @@ fn emit_function(
     if with_rates && !uses_rates {
         silence.push(quote!(let _ = zeta_dot;));
     }
-    let args = outputs.iter().map(|o| {
+    let args = outputs.iter().filter_map(|o| {
         let ident = format_ident!("{}", o.name);
-        match o.entries {
+        Some(match o.entries {
             Entries::Vector(_) => quote!(#ident: &mut [f64; DOF]),
             Entries::Matrix(_) => quote!(#ident: &mut [[f64; DOF]; DOF]),
             Entries::Partials(_) => quote!(#ident: &mut [[[f64; DOF]; DOF]; DOF]),
-        }
+            Entries::Rows(m) => {
+                let rows = lit(m.len());
+                quote!(#ident: &mut [[f64; DOF]; #rows])
+            }
+            Entries::Returned(_) => return None,
+        })
     });
+    let (ret, tail) = match returned {
+        Some((_, len)) => {
+            let len = lit(len);
+            (quote!(-> [f64; #len]), quote!([#(#result),*]))
+        }
+        None => (quote!(), quote!()),
+    };
     let rates = if with_rates {
         quote!(zeta_dot: &[f64; DOF],)
     } else {
@@ -471,10 +554,11 @@ fn emit_function(
     };
     quote! {
         #[doc = #doc]
-        pub fn #name(zeta: &[f64; DOF], #rates trig: &Trig, #(#args),*) {
+        pub fn #name(zeta: &[f64; DOF], #rates trig: &Trig, #(#args),*) #ret {
             #(#silence)*
             #(#lets)*
             #(#body)*
+            #tail
         }
     }
 }

@@ -5,10 +5,11 @@ use crate::expr::{fmt_num, ExprId};
 use std::fmt::Write as _;
 
 /// Names of the listing's sections, in order (see [`sections`]).
-pub const SECTIONS: [&str; 5] = ["constants", "M0", "Cm", "H0", "CH"];
+pub const SECTIONS: [&str; 6] = ["constants", "M0", "Cm", "H0", "CH", "payload"];
 
 /// The listing in sections: `constants` (coordinates, stiffness, modal constants), then every
-/// nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`, one per line.
+/// nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`, one per line,
+/// and `payload`: the payload point `rp` and every nonzero entry of its Jacobian `Jp`.
 pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
     let mut constants = String::new();
     let _ = writeln!(constants, "coordinates: {}", d.names.join(", "));
@@ -35,9 +36,21 @@ pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
     }
     let mut out = vec![(SECTIONS[0], constants)];
     let matrices = [(&d.m0, true), (&d.cm, true), (&d.h0, false), (&d.ch, false)];
-    for (&title, (mat, symmetric)) in SECTIONS[1..].iter().zip(matrices) {
+    for (&title, (mat, symmetric)) in SECTIONS[1..5].iter().zip(matrices) {
         out.push((title, entries(d, title, mat, symmetric)));
     }
+    let mut payload = String::new();
+    for (axis, &e) in ["x", "y"].iter().zip(&d.payload_position) {
+        let _ = writeln!(payload, "rp[{axis}] = {}", d.store.display(e));
+    }
+    for (axis, row) in ["x", "y"].iter().zip(&d.payload_jacobian) {
+        for (name, &e) in d.names.iter().zip(row) {
+            if d.store.as_num(e) != Some(0.0) {
+                let _ = writeln!(payload, "Jp[{axis},{name}] = {}", d.store.display(e));
+            }
+        }
+    }
+    out.push((SECTIONS[5], payload));
     out
 }
 

@@ -11,7 +11,7 @@ pub const MAX_LINKS: usize = 8;
 pub const MIN_LENGTH: f64 = 1e-3;
 /// Longest link, and largest base joint offset, accepted (m).
 pub const MAX_LENGTH: f64 = 1e3;
-/// Largest base or hub mass accepted (kg).
+/// Largest base, hub or rated payload mass accepted (kg).
 pub const MAX_MASS: f64 = 1e9;
 /// Largest base moment of inertia accepted (kg·m²).
 pub const MAX_INERTIA: f64 = 1e12;
@@ -96,6 +96,9 @@ pub struct Model {
     pub base: Base,
     /// Links from the base outwards.
     pub links: Vec<Link>,
+    /// The arm's rated payload mass (kg), from the optional `[payload] max_mass`; `None`
+    /// when the file sets no bound.
+    pub max_payload: Option<f64>,
 }
 
 /// A model file that cannot be used, with where and why (`file:line: field: message`).
@@ -108,6 +111,13 @@ struct RawModel {
     base: RawBase,
     #[serde(default)]
     links: Vec<RawLink>,
+    payload: Option<RawPayload>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPayload {
+    max_mass: f64,
 }
 
 #[derive(Deserialize, Copy, Clone, PartialEq)]
@@ -320,12 +330,17 @@ impl Model {
                 hub_mass,
             });
         }
+        let max_payload = match &raw.payload {
+            Some(p) => Some(positive("payload.max_mass", p.max_mass, MAX_MASS, "kg")?),
+            None => None,
+        };
         Ok(Model {
             name: name.to_string(),
             description: raw.description.unwrap_or_default(),
             source: source.to_path_buf(),
             base,
             links,
+            max_payload,
         })
     }
 

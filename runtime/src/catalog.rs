@@ -16,7 +16,8 @@ pub trait AnyModel: Sync {
     fn coordinates(&self) -> &'static [&'static str];
     /// The model's dimensions.
     fn shape(&self) -> Shape;
-    /// M0, Cm, H0, CH, K at (ζ, ζ̇), and M, H at `payload` when given.
+    /// M0, Cm, H0, CH, K, the payload point r_p and its Jacobian J_p at (ζ, ζ̇), and M, H at
+    /// `payload` when given.
     fn evaluate(
         &self,
         zeta: &[f64],
@@ -48,6 +49,7 @@ macro_rules! generated_model {
             const JOINTS: usize = $krate::JOINTS;
             const MODES: usize = $krate::MODES;
             const MODES_PER_LINK: &'static [usize] = &$krate::MODES_PER_LINK;
+            const MAX_PAYLOAD: f64 = $krate::MAX_PAYLOAD;
             type Trig = $krate::Trig;
 
             #[inline]
@@ -91,6 +93,18 @@ macro_rules! generated_model {
                 dcm: &mut [[[f64; $krate::DOF]; $krate::DOF]; $krate::DOF],
             ) {
                 $krate::mass_matrix_partials(zeta, trig, dm0, dcm)
+            }
+            #[inline]
+            fn payload_position(zeta: &[f64; $krate::DOF], trig: &Self::Trig) -> [f64; 2] {
+                $krate::payload_position(zeta, trig)
+            }
+            #[inline]
+            fn payload_jacobian(
+                zeta: &[f64; $krate::DOF],
+                trig: &Self::Trig,
+                jp: &mut [[f64; $krate::DOF]; 2],
+            ) {
+                $krate::payload_jacobian(zeta, trig, jp)
             }
         }
 

@@ -33,8 +33,10 @@ const KEYS: &[&str] = &[
     "boundary",
     "modes",
     "hub_mass",
+    "max_mass",
     "links",
     "base",
+    "payload",
     "Mass",
     "modes ",
     "\"mass\"",
@@ -48,6 +50,7 @@ const KEYS: &[&str] = &[
 const HEADERS: &[&str] = &[
     "[base]",
     "[[links]]",
+    "[payload]",
     "[links]",
     "[[base]]",
     "[base.extra]",

@@ -1,5 +1,6 @@
 //! The emitted Rust (after Horner nesting, CSE and formatting) evaluates to the same values as
-//! the canonical symbolic expressions it was generated from, for every registered model (every
+//! the canonical symbolic expressions it was generated from (M0, Cm, H0, CH, the forces, the
+//! partials, the payload point and its Jacobian), for every registered model (every
 //! `models/*.toml`, derived afresh here from the model file of the name the registry gives).
 
 use approx::relative_eq;
@@ -95,6 +96,31 @@ impl ModelCheck for EmittedMatchesSymbolic {
             for k in 0..N {
                 worst = worst.max(compare("dM0", &dm0[k], &d.dm0[k]));
                 worst = worst.max(compare("dCm", &dcm[k], &d.dcm[k]));
+            }
+            let rp = M::payload_position(&zeta, &trig);
+            let mut jp = [[0.0; N]; 2];
+            M::payload_jacobian(&zeta, &trig, &mut jp);
+            let entries = (0..2).map(|a| ("rp", a, 0, rp[a], d.payload_position[a]));
+            let entries = entries.chain((0..2).flat_map(|a| {
+                let (jp, d) = (&jp, &d);
+                (0..N).map(move |k| ("Jp", a, k, jp[a][k], d.payload_jacobian[a][k]))
+            }));
+            let scale = rp
+                .iter()
+                .chain(jp.iter().flatten())
+                .fold(1.0f64, |m, x| m.max(x.abs()));
+            for (what, a, k, got, e) in entries {
+                let want = d.store.eval(e, &values);
+                worst = worst.max((got - want).abs() / scale);
+                assert!(
+                    relative_eq!(
+                        got,
+                        want,
+                        epsilon = TOLERANCE * scale,
+                        max_relative = TOLERANCE
+                    ),
+                    "{name} {what}[{a}][{k}]: generated {got} vs symbolic {want}"
+                );
             }
             for (i, k) in M::STIFFNESS.iter().enumerate() {
                 assert_eq!(*k, d.stiffness[i], "{name}: K[{i}]");

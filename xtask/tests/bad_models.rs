@@ -167,7 +167,7 @@ fn good_model_generates() {
 
 /// The bounds of every field, together, still generate (no overflow in the derived
 /// constants): a shortest and a longest flexible link with the most modes, the heaviest
-/// base and hubs.
+/// base, hubs and rated payload.
 #[test]
 fn extreme_allowed_values_generate() {
     let text = r#"
@@ -192,6 +192,9 @@ flexural_rigidity = 1e12
 boundary = "clamped-free"
 modes = 6
 hub_mass = 1e9
+
+[payload]
+max_mass = 1e9
 "#;
     let dir = tempfile::tempdir().expect("temp dir");
     std::fs::write(dir.path().join("arm.toml"), text).expect("write model");
@@ -571,6 +574,64 @@ fn multi_line_description() {
             "arm.toml:1: description",
             "one line of text without control characters",
             "U+000A",
+        ],
+    );
+}
+
+/// The valid model with a `[payload]` table of `body` after it.
+fn with_payload(body: &str) -> String {
+    format!("{GOOD}\n[payload]\n{body}\n")
+}
+
+#[test]
+fn zero_max_payload() {
+    model_row(
+        "zero_max_payload",
+        &with_payload("max_mass = 0.0"),
+        &[
+            "arm.toml:16: payload.max_mass",
+            "> 0 and <= 1e9 (kg)",
+            "got 0.0",
+        ],
+    );
+}
+
+#[test]
+fn infinite_max_payload() {
+    model_row(
+        "infinite_max_payload",
+        &with_payload("max_mass = inf"),
+        &["arm.toml:16: payload.max_mass", "finite number", "got inf"],
+    );
+}
+
+#[test]
+fn negative_max_payload() {
+    model_row(
+        "negative_max_payload",
+        &with_payload("max_mass = -6.0"),
+        &["arm.toml:16: payload.max_mass", "> 0", "got -6.0"],
+    );
+}
+
+#[test]
+fn payload_table_without_max_mass() {
+    model_row(
+        "payload_table_without_max_mass",
+        &with_payload(""),
+        &["arm.toml:15: payload.max_mass: missing field `max_mass`"],
+    );
+}
+
+#[test]
+fn unknown_payload_key() {
+    model_row(
+        "unknown_payload_key",
+        &with_payload("mass = 6.0"),
+        &[
+            "arm.toml:16: payload.mass",
+            "unknown field `mass`",
+            "`max_mass`",
         ],
     );
 }

@@ -68,6 +68,9 @@ pub const STIFFNESS: [f64; DOF] = [
     114196.38799174354,
 ];
 
+/// Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.
+pub const MAX_PAYLOAD: f64 = f64::INFINITY;
+
 /// Sines and cosines of the joint angles theta0, theta1, theta2, theta3, the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
@@ -3253,6 +3256,99 @@ pub fn mass_matrix_partials(
     dcm[11][7][3] = t58;
     dcm[11][7][4] = t58;
     dcm[11][7][5] = t58;
+}
+
+/// Payload point r_p(ζ) in the inertial frame (m) (docs/model.md §2): the last link's end point `r0 + R(θ0)(l0, 0) + Σi R(αi)(li, Σj φij(li) qij)`, lengths in [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links).
+pub fn payload_position(zeta: &[f64; DOF], trig: &Trig) -> [f64; 2] {
+    let x0 = zeta[0];
+    let c0 = trig.cos[0];
+    let s0 = trig.sin[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = c0 * c1 - (s0 * s1);
+    let t1 = s0 * c1 + (c0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t0 * c2 - (t1 * s2);
+    let t3 = t1 * c2 + (t0 * s2);
+    let s3 = trig.sin[3];
+    let c3 = trig.cos[3];
+    let t4 = t2 * c3 - (t3 * s3);
+    let q11 = zeta[6];
+    let q12 = zeta[7];
+    let t5 = q11 - q12;
+    let t6 = t3 * c3 + (t2 * s3);
+    let q31 = zeta[9];
+    let q32 = zeta[10];
+    let q33 = zeta[11];
+    let t7 = q33 + (q31 - q32);
+    let y0 = zeta[1];
+    [
+        t4 + (x0 + (c0 * 0.8) + (t0 * 1.5) + (t2 * 1.2)) - (t1 * t5 * 2.0)
+            - (t6 * t7 * 2.0),
+        t6 + (y0 + (s0 * 0.8) + (t1 * 1.5) + (t3 * 1.2)) + (2.0 * (t0 * t5))
+            + (2.0 * (t4 * t7)),
+    ]
+}
+
+/// J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.
+pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]) {
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = t0 * 2.0;
+    let t2 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t3 = t0 * c2 + (t2 * s2);
+    let t4 = t2 * c2 - (t0 * s2);
+    let s3 = trig.sin[3];
+    let c3 = trig.cos[3];
+    let t5 = t3 * c3 + (t4 * s3);
+    let t6 = -2.0 * t5;
+    let t7 = 2.0 * t5;
+    let t8 = 2.0 * t2;
+    let t9 = t4 * c3 - (t3 * s3);
+    let t10 = 2.0 * t9;
+    let q31 = zeta[9];
+    let q32 = zeta[10];
+    let q33 = zeta[11];
+    let t11 = q33 + (q31 - q32);
+    let t12 = (-t5) - (t10 * t11);
+    let t13 = t9 - (t7 * t11);
+    let t14 = t12 - (t3 * 1.2);
+    let t15 = t13 + (t4 * 1.2);
+    let q11 = zeta[6];
+    let q12 = zeta[7];
+    let t16 = q11 - q12;
+    let t17 = t14 - (t0 * 1.5) - (t8 * t16);
+    let t18 = t15 + (t2 * 1.5) - (t1 * t16);
+    jp[0][0] = 1.0;
+    jp[0][1] = 0.0;
+    jp[0][2] = t17 - (s0 * 0.8);
+    jp[0][3] = t17;
+    jp[0][4] = t14;
+    jp[0][5] = t12;
+    jp[0][6] = t0 * -2.0;
+    jp[0][7] = t1;
+    jp[0][8] = 0.0;
+    jp[0][9] = t6;
+    jp[0][10] = t7;
+    jp[0][11] = t6;
+    jp[1][0] = 0.0;
+    jp[1][1] = 1.0;
+    jp[1][2] = t18 + (c0 * 0.8);
+    jp[1][3] = t18;
+    jp[1][4] = t15;
+    jp[1][5] = t13;
+    jp[1][6] = t8;
+    jp[1][7] = -2.0 * t2;
+    jp[1][8] = 0.0;
+    jp[1][9] = t10;
+    jp[1][10] = -2.0 * t9;
+    jp[1][11] = t10;
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

@@ -48,6 +48,9 @@ pub const STIFFNESS: [f64; DOF] = [
     14565.564555401135,
 ];
 
+/// Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.
+pub const MAX_PAYLOAD: f64 = f64::INFINITY;
+
 /// Sines and cosines of the joint angles theta1, theta2, the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
@@ -542,6 +545,53 @@ pub fn mass_matrix_partials(
     dcm[4][1][2] = t7;
     dcm[4][2][0] = t7;
     dcm[4][2][1] = t7;
+}
+
+/// Payload point r_p(ζ) in the inertial frame, the fixed base's mount at the origin (m) (docs/model.md §2): the last link's end point `(l0, 0) + Σi R(αi)(li, Σj φij(li) qij)`, lengths in [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links).
+pub fn payload_position(zeta: &[f64; DOF], trig: &Trig) -> [f64; 2] {
+    let c1 = trig.cos[0];
+    let q11 = zeta[2];
+    let s1 = trig.sin[0];
+    let s2 = trig.sin[1];
+    let c2 = trig.cos[1];
+    let t0 = c1 * c2 - (s1 * s2);
+    let q21 = zeta[3];
+    let q22 = zeta[4];
+    let t1 = q21 - q22;
+    let t2 = s1 * c2 + (c1 * s2);
+    [
+        t0 + (c1 * 1.2 - (q11 * s1 * 2.0)) - (t1 * t2 * 2.0),
+        t2 + (s1 * 1.2 + (2.0 * (c1 * q11))) + (2.0 * (t0 * t1)),
+    ]
+}
+
+/// J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.
+pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]) {
+    let s1 = trig.sin[0];
+    let c1 = trig.cos[0];
+    let s2 = trig.sin[1];
+    let c2 = trig.cos[1];
+    let t0 = s1 * c2 + (c1 * s2);
+    let t1 = t0 * 2.0;
+    let t2 = c1 * 2.0;
+    let t3 = c1 * c2 - (s1 * s2);
+    let t4 = 2.0 * t3;
+    let q21 = zeta[3];
+    let q22 = zeta[4];
+    let t5 = q21 - q22;
+    let t6 = (-t0) - (t4 * t5);
+    let t7 = t3 - (t1 * t5);
+    let q11 = zeta[2];
+    jp[0][0] = t6 - (s1 * 1.2) - (t2 * q11);
+    jp[0][1] = t6;
+    jp[0][2] = s1 * -2.0;
+    jp[0][3] = -2.0 * t0;
+    jp[0][4] = t1;
+    jp[1][0] = t7 + (c1 * 1.2) - (2.0 * (s1 * q11));
+    jp[1][1] = t7;
+    jp[1][2] = t2;
+    jp[1][3] = t4;
+    jp[1][4] = -2.0 * t3;
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

@@ -49,6 +49,9 @@ pub const STIFFNESS: [f64; DOF] = [
     8631.44566245993,
 ];
 
+/// Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.
+pub const MAX_PAYLOAD: f64 = f64::INFINITY;
+
 /// Sines and cosines of the joint angles theta0, theta1, the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
@@ -636,6 +639,54 @@ pub fn mass_matrix_partials(
     dcm[5][3][1] = t13;
     dcm[5][3][2] = t33;
     dcm[5][3][3] = 8.0 * (-t15);
+}
+
+/// Payload point r_p(ζ) in the inertial frame (m) (docs/model.md §2): the last link's end point `r0 + R(θ0)(l0, 0) + Σi R(αi)(li, Σj φij(li) qij)`, lengths in [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links).
+pub fn payload_position(zeta: &[f64; DOF], trig: &Trig) -> [f64; 2] {
+    let x0 = zeta[0];
+    let c0 = trig.cos[0];
+    let s0 = trig.sin[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = c0 * c1 - (s0 * s1);
+    let t1 = s0 * c1 + (c0 * s1);
+    let q11 = zeta[4];
+    let q12 = zeta[5];
+    let t2 = q11 - q12;
+    let y0 = zeta[1];
+    [
+        x0 + (c0 * 0.5) + (t0 * 1.5) - (t1 * t2 * 2.0),
+        y0 + (s0 * 0.5) + (t1 * 1.5) + (2.0 * (t0 * t2)),
+    ]
+}
+
+/// J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.
+pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]) {
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = t0 * 2.0;
+    let t2 = c0 * c1 - (s0 * s1);
+    let t3 = 2.0 * t2;
+    let q11 = zeta[4];
+    let q12 = zeta[5];
+    let t4 = q11 - q12;
+    let t5 = t0 * -1.5 - (t3 * t4);
+    let t6 = t2 * 1.5 - (t1 * t4);
+    jp[0][0] = 1.0;
+    jp[0][1] = 0.0;
+    jp[0][2] = t5 - (s0 * 0.5);
+    jp[0][3] = t5;
+    jp[0][4] = t0 * -2.0;
+    jp[0][5] = t1;
+    jp[1][0] = 0.0;
+    jp[1][1] = 1.0;
+    jp[1][2] = t6 + (c0 * 0.5);
+    jp[1][3] = t6;
+    jp[1][4] = t3;
+    jp[1][5] = -2.0 * t2;
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

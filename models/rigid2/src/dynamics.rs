@@ -42,6 +42,9 @@ pub const FREE_FLOATING: bool = true;
 /// Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi βij⁴ li.
 pub const STIFFNESS: [f64; DOF] = [0.0, 0.0, 0.0, 0.0, 0.0];
 
+/// Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.
+pub const MAX_PAYLOAD: f64 = f64::INFINITY;
+
 /// Sines and cosines of the joint angles theta0, theta1, theta2, the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
@@ -517,6 +520,51 @@ pub fn mass_matrix_partials(
     dcm[4][4][1] = t12;
     dcm[4][4][2] = t14;
     dcm[4][4][3] = t15;
+}
+
+/// Payload point r_p(ζ) in the inertial frame (m) (docs/model.md §2): the last link's end point `r0 + R(θ0)(l0, 0) + Σi R(αi)(li, Σj φij(li) qij)`, lengths in [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links).
+pub fn payload_position(zeta: &[f64; DOF], trig: &Trig) -> [f64; 2] {
+    let x0 = zeta[0];
+    let c0 = trig.cos[0];
+    let s0 = trig.sin[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = c0 * c1 - (s0 * s1);
+    let t1 = s0 * c1 + (c0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let y0 = zeta[1];
+    [
+        x0 + (c0 * 2.0) + (t0 * 2.0) + ((t0 * c2 - (t1 * s2)) * 2.5),
+        y0 + (s0 * 2.0) + (t1 * 2.0) + (2.5 * (t1 * c2 + (t0 * s2))),
+    ]
+}
+
+/// J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.
+pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]) {
+    let _ = zeta;
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t0 * c2 + (t1 * s2);
+    let t3 = (t1 * c2 - (t0 * s2)) * 2.5;
+    let t4 = t0 * -2.0 - (t2 * 2.5);
+    let t5 = t3 + (t1 * 2.0);
+    jp[0][0] = 1.0;
+    jp[0][1] = 0.0;
+    jp[0][2] = t4 - (s0 * 2.0);
+    jp[0][3] = t4;
+    jp[0][4] = t2 * -2.5;
+    jp[1][0] = 0.0;
+    jp[1][1] = 1.0;
+    jp[1][2] = t5 + (c0 * 2.0);
+    jp[1][3] = t5;
+    jp[1][4] = t3;
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

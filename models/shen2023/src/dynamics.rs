@@ -62,6 +62,9 @@ pub const STIFFNESS: [f64; DOF] = [
     1553.660219242788,
 ];
 
+/// Largest payload mass the model file allows (kg): its `[payload] max_mass`.
+pub const MAX_PAYLOAD: f64 = 20.0;
+
 /// Sines and cosines of the joint angles theta0, theta1, theta2, the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
@@ -1273,6 +1276,70 @@ pub fn mass_matrix_partials(
     dcm[8][4][2] = t87;
     dcm[8][4][3] = t75;
     dcm[8][4][4] = 8.0 * (-t34);
+}
+
+/// Payload point r_p(ζ) in the inertial frame (m) (docs/model.md §2): the last link's end point `r0 + R(θ0)(l0, 0) + Σi R(αi)(li, Σj φij(li) qij)`, lengths in [`parameters`], tip values φij(li) in [`modal`] (zero on pinned-pinned links).
+pub fn payload_position(zeta: &[f64; DOF], trig: &Trig) -> [f64; 2] {
+    let x0 = zeta[0];
+    let c0 = trig.cos[0];
+    let s0 = trig.sin[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = c0 * c1 - (s0 * s1);
+    let t1 = s0 * c1 + (c0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t0 * c2 - (t1 * s2);
+    let t3 = t1 * c2 + (t0 * s2);
+    let q21 = zeta[7];
+    let q22 = zeta[8];
+    let t4 = q21 - q22;
+    let y0 = zeta[1];
+    [
+        x0 + (c0 * 2.0) + (t0 * 2.0) + (t2 * 2.5) - (t3 * t4 * 2.0),
+        y0 + (s0 * 2.0) + (t1 * 2.0) + (t3 * 2.5) + (2.0 * (t2 * t4)),
+    ]
+}
+
+/// J_p = ∂r_p/∂ζ (2 × DOF, jp[axis][coordinate]); Cm = J_pᵀ J_p.
+pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]) {
+    let s0 = trig.sin[0];
+    let c0 = trig.cos[0];
+    let s1 = trig.sin[1];
+    let c1 = trig.cos[1];
+    let t0 = s0 * c1 + (c0 * s1);
+    let t1 = c0 * c1 - (s0 * s1);
+    let s2 = trig.sin[2];
+    let c2 = trig.cos[2];
+    let t2 = t0 * c2 + (t1 * s2);
+    let t3 = t2 * 2.0;
+    let t4 = t1 * c2 - (t0 * s2);
+    let t5 = 2.0 * t4;
+    let q21 = zeta[7];
+    let q22 = zeta[8];
+    let t6 = q21 - q22;
+    let t7 = t2 * -2.5 - (t5 * t6);
+    let t8 = t4 * 2.5 - (t3 * t6);
+    let t9 = t7 - (t0 * 2.0);
+    let t10 = t8 + (t1 * 2.0);
+    jp[0][0] = 1.0;
+    jp[0][1] = 0.0;
+    jp[0][2] = t9 - (s0 * 2.0);
+    jp[0][3] = t9;
+    jp[0][4] = t7;
+    jp[0][5] = 0.0;
+    jp[0][6] = 0.0;
+    jp[0][7] = t2 * -2.0;
+    jp[0][8] = t3;
+    jp[1][0] = 0.0;
+    jp[1][1] = 1.0;
+    jp[1][2] = t10 + (c0 * 2.0);
+    jp[1][3] = t10;
+    jp[1][4] = t8;
+    jp[1][5] = 0.0;
+    jp[1][6] = 0.0;
+    jp[1][7] = t5;
+    jp[1][8] = -2.0 * t4;
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

@@ -28,7 +28,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Print M0, Cm, H0, CH and K of a model at one state as JSON (and M, H at --payload).
+    /// Print M0, Cm, H0, CH, K and the payload point with its Jacobian of a model at one state
+    /// as JSON (and M, H at --payload).
     Eval {
         /// A registered model (models/*.toml, registered by `cargo xtask regenerate`).
         #[arg(long, help = model_help())]
@@ -373,11 +374,12 @@ fn main() -> ExitCode {
 }
 
 /// The first non-finite matrix entry of an evaluation, with the argument that caused it:
-/// M0, Cm depend on ζ only, H0, CH on ζ and ζ̇.
+/// M0, Cm, r_p, J_p depend on ζ only, H0, CH on ζ and ζ̇.
 fn overflow(ev: &Evaluation) -> Option<(&'static str, String)> {
     let matrices = [
         ("M0", &ev.m0, "--zeta"),
         ("Cm", &ev.cm, "--zeta"),
+        ("payload_jacobian", &ev.payload_jacobian, "--zeta"),
         ("H0", &ev.h0, "--zeta, --zeta-dot"),
         ("CH", &ev.ch, "--zeta, --zeta-dot"),
     ];
@@ -397,5 +399,8 @@ fn overflow(ev: &Evaluation) -> Option<(&'static str, String)> {
             }
         }
     }
-    None
+    let rp = &ev.payload_position;
+    rp.iter()
+        .position(|x| !x.is_finite())
+        .map(|i| ("--zeta", format!("payload_position[{i}] = {}", rp[i])))
 }

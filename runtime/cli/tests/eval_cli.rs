@@ -70,6 +70,24 @@ fn paper_model_json() {
         }
     }
     assert!(k[7][7] > 0.0 && m0[0][0] > 0.0);
+    // The payload point and its Jacobian (2 × 9), exact as well.
+    let rp = Shen2023::payload_position(&zeta, &trig);
+    let mut jp = [[0.0; 9]; 2];
+    Shen2023::payload_jacobian(&zeta, &trig, &mut jp);
+    let got: Vec<f64> =
+        serde_json::from_value(json["payload_position"].clone()).expect("payload_position");
+    assert_eq!(got, rp, "payload_position");
+    let got: Vec<Vec<f64>> =
+        serde_json::from_value(json["payload_jacobian"].clone()).expect("payload_jacobian");
+    assert_eq!(got.len(), 2, "payload_jacobian: rows x, y");
+    for (axis, row) in got.iter().enumerate() {
+        assert_eq!(row, &jp[axis], "payload_jacobian[{axis}]");
+    }
+    // The base position moves the payload point one for one.
+    assert_eq!(
+        (jp[0][0], jp[0][1], jp[1][0], jp[1][1]),
+        (1.0, 0.0, 0.0, 1.0)
+    );
 }
 
 #[test]
@@ -88,6 +106,34 @@ fn negative_values_are_accepted() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+/// A fixed base has no base coordinates: J_p has one column per joint and mode, and at
+/// ζ = 0 the payload point is at the straight arm's tip, (l0 + Σ li, 0).
+#[test]
+fn fixed_base_payload_point() {
+    use flexarm_registry::flexarm_model_fixed2 as fixed2;
+    let out = flexarm(&[
+        "eval",
+        "--model",
+        "fixed2",
+        "--zeta",
+        "0,0,0,0,0",
+        "--zeta-dot",
+        "0,0,0,0,0",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).expect("one JSON object");
+    let rp: Vec<f64> = serde_json::from_value(json["payload_position"].clone()).expect("rp");
+    let jp: Vec<Vec<f64>> = serde_json::from_value(json["payload_jacobian"].clone()).expect("jp");
+    let reach = fixed2::parameters::JOINT_OFFSET + fixed2::parameters::LENGTH.iter().sum::<f64>();
+    assert!((rp[0] - reach).abs() < 1e-12 && rp[1] == 0.0, "{rp:?}");
+    assert_eq!(jp.len(), 2);
+    assert!(jp.iter().all(|row| row.len() == fixed2::DOF), "{jp:?}");
 }
 
 fn fails(args: &[&str], needle: &str) {

@@ -1,5 +1,5 @@
-//! The generated matrices at one state (`flexarm eval`), for cross-checks against other
-//! derivations.
+//! The generated matrices and the payload point at one state (`flexarm eval`), for
+//! cross-checks against other derivations.
 
 use super::GeneratedModel;
 use serde::Serialize;
@@ -30,6 +30,10 @@ pub struct Evaluation {
     /// Stiffness matrix.
     #[serde(rename = "K")]
     pub k: Vec<Vec<f64>>,
+    /// Payload point r_p(ζ) (m), [x, y].
+    pub payload_position: Vec<f64>,
+    /// Its Jacobian J_p = ∂r_p/∂ζ, two rows (x, y) of one entry per coordinate.
+    pub payload_jacobian: Vec<Vec<f64>>,
     /// The payload mass M and H are evaluated at, when asked.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub payload: Option<f64>,
@@ -109,7 +113,8 @@ fn at_payload<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> V
         .collect()
 }
 
-/// Evaluates M0, Cm, H0, CH and K of model `M` at (ζ, ζ̇), and M, H at `payload` if given.
+/// Evaluates M0, Cm, H0, CH, K, r_p and J_p of model `M` at (ζ, ζ̇), and M, H at `payload` if
+/// given.
 pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
     zeta: &[f64],
     zeta_dot: &[f64],
@@ -129,6 +134,9 @@ pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
     for (i, row) in k.iter_mut().enumerate() {
         row[i] = M::STIFFNESS[i];
     }
+    let rp = M::payload_position(&z, &trig);
+    let mut jp = [[0.0; N]; 2];
+    M::payload_jacobian(&z, &trig, &mut jp);
     Ok(Evaluation {
         model: M::NAME,
         coordinates: M::COORDINATES.to_vec(),
@@ -139,6 +147,8 @@ pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
         h0: rows(&h0),
         ch: rows(&ch),
         k: rows(&k),
+        payload_position: rp.to_vec(),
+        payload_jacobian: jp.iter().map(|r| r.to_vec()).collect(),
         payload,
         m: payload.map(|p| at_payload(&m0, &cm, p)),
         h: payload.map(|p| at_payload(&h0, &ch, p)),

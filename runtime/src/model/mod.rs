@@ -3,7 +3,8 @@
 
 pub mod evaluation;
 
-/// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass.
+/// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass, and
+/// the payload point with its Jacobian (Cm = J_pᵀ J_p, docs/model.md §2).
 ///
 /// Implemented for each checked-in model by [`generated_model!`](crate::generated_model);
 /// a user's own generated crate gets the same with one macro line.
@@ -24,6 +25,8 @@ pub trait GeneratedModel<const N: usize> {
     const MODES: usize;
     /// Modal coordinates of each link, in link order.
     const MODES_PER_LINK: &'static [usize];
+    /// Largest payload mass the model file allows (kg); infinite when it sets none.
+    const MAX_PAYLOAD: f64;
     /// Sines and cosines of the joint angles, computed once per state.
     type Trig: Copy;
 
@@ -59,10 +62,14 @@ pub trait GeneratedModel<const N: usize> {
         dm0: &mut [[[f64; N]; N]; N],
         dcm: &mut [[[f64; N]; N]; N],
     );
+    /// Payload point r_p(ζ) (m).
+    fn payload_position(zeta: &[f64; N], trig: &Self::Trig) -> [f64; 2];
+    /// J_p = ∂r_p/∂ζ, `jp[axis][coordinate]`.
+    fn payload_jacobian(zeta: &[f64; N], trig: &Self::Trig, jp: &mut [[f64; N]; 2]);
 }
 
 /// The dimensions of a model, as the runtime needs them.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Shape {
     /// Coordinates N.
     pub dof: usize,
@@ -76,6 +83,8 @@ pub struct Shape {
     pub modes_per_link: &'static [usize],
     /// Free-floating base.
     pub free_floating: bool,
+    /// Largest payload mass the model file allows (kg); infinite when it sets none.
+    pub max_payload: f64,
 }
 
 impl Shape {
@@ -88,6 +97,7 @@ impl Shape {
             modes: M::MODES,
             modes_per_link: M::MODES_PER_LINK,
             free_floating: M::FREE_FLOATING,
+            max_payload: M::MAX_PAYLOAD,
         }
     }
 }
