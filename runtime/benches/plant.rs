@@ -1,5 +1,5 @@
-//! Cost of the plant: one full right-hand side (M, H, factor, solve) and the real-time factor
-//! of the open-loop paper scenario (10 s, RK4 at 5 kHz).
+//! Cost of the plant: one full right-hand side (M, H, factor, solve), a payload capture (one
+//! LDLᵀ solve) and the real-time factor of the open-loop paper scenario (10 s, RK4 at 5 kHz).
 
 use divan::black_box;
 use flexarm::catalog::{AnyModel, ControllerOf};
@@ -38,6 +38,25 @@ fn right_hand_side(b: divan::Bencher) {
                 black_box(&[1.0, 2.0]),
             )
             .expect("positive definite")
+    });
+}
+
+/// A capture of a 5 kg target: M(m⁺), J_p, one LDLᵀ factorization and solve.
+#[divan::bench(sample_count = 200, sample_size = 1000)]
+fn capture_event(b: divan::Bencher) {
+    let mut ws = PlantWorkspace::default();
+    b.bench_local(|| {
+        let mut v = ZETA_DOT;
+        flexarm::dynamics::impact::capture::<Shen2023, { paper::DOF }>(
+            &mut ws,
+            black_box(&ZETA),
+            &mut v,
+            black_box(1.0),
+            black_box(5.0),
+            black_box([0.2, -0.1]),
+        )
+        .expect("positive definite");
+        v
     });
 }
 

@@ -68,6 +68,7 @@ fn settings(rows: usize, forgetting: f64) -> EstimatorSettings {
         min_excitation: 1e-12,
         max_covariance: 1e8,
         range: (0.0, 100.0),
+        detection: None,
     }
 }
 
@@ -77,7 +78,7 @@ fn estimate(
     est: &mut PayloadEstimator,
     rates: &dyn Fn(usize) -> [f64; N],
 ) {
-    let mut b = RegressionBuffers::default();
+    let mut b = RegressionBuffers::new(kind);
     let (mut phi, mut eta) = ([0.0; N], [0.0; N]);
     for (k, s) in data.iter().enumerate() {
         let rate = rates(k);
@@ -91,7 +92,9 @@ fn estimate(
             &mut phi,
             &mut eta,
         );
-        est.update(&phi[..n], &eta[..n]);
+        if n > 0 {
+            est.update(&phi[..n], &eta[..n]);
+        }
     }
 }
 
@@ -111,6 +114,53 @@ fn momentum_estimator_with_exact_rates_finds_the_mass() {
     let mut est = PayloadEstimator::new(settings(3, 1.0));
     estimate(Regression::Momentum, &data, &mut est, &|k| data[k].zeta_dot);
     assert!((est.estimate - 6.0).abs() < 6e-6, "m̂ = {}", est.estimate);
+}
+
+#[test]
+fn momentum_change_estimator_is_the_batch_least_squares_of_momentum_differences() {
+    use flexarm::model::GeneratedModel;
+    const LAG: usize = 500;
+    let data = plant_data(6.0);
+    let mut est = PayloadEstimator::new(settings(3, 1.0));
+    estimate(
+        Regression::MomentumChange { lag: LAG },
+        &data,
+        &mut est,
+        &|k| data[k].zeta_dot,
+    );
+    // The first LAG samples form no row: there is nothing to difference yet.
+    assert_eq!(est.updates + est.skipped, (data.len() - LAG) as u64);
+    // Independently: base rows of M0·ζ̇ and Cm·ζ̇ at every sample, differenced over LAG
+    // samples, and the weighted least squares with the prior m̂(0) = 1 kg, N(0) = 2000.
+    let base = |s: &Sample| {
+        let (mut m0, mut cm) = ([[0.0; N]; N], [[0.0; N]; N]);
+        Shen2023::mass_matrix(&s.zeta, &Shen2023::trig(&s.zeta), &mut m0, &mut cm);
+        let row =
+            |m: &[[f64; N]; N], i: usize| -> f64 { (0..N).map(|j| m[i][j] * s.zeta_dot[j]).sum() };
+        // (px, py, l0 about the origin).
+        let momentum = |m: &[[f64; N]; N]| {
+            let p = [0, 1, 2].map(|i| row(m, i));
+            [p[0], p[1], p[2] + s.zeta[0] * p[1] - s.zeta[1] * p[0]]
+        };
+        (momentum(&m0), momentum(&cm))
+    };
+    let rows: Vec<_> = data.iter().map(base).collect();
+    let (mut num, mut den) = (1.0 / 2000.0, 1.0 / 2000.0);
+    for k in LAG..data.len() {
+        for i in 0..3 {
+            let phi = rows[k].1[i] - rows[k - LAG].1[i];
+            let eta = -(rows[k].0[i] - rows[k - LAG].0[i]);
+            num += phi * eta;
+            den += phi * phi;
+        }
+    }
+    let batch = num / den;
+    assert!(
+        (est.estimate - batch).abs() < 1e-9 * batch,
+        "{} vs {batch}",
+        est.estimate
+    );
+    assert!((est.estimate - 6.0).abs() < 6e-4, "m̂ = {}", est.estimate);
 }
 
 #[test]

@@ -30,6 +30,7 @@ fn settings() -> EstimatorSettings {
         min_excitation: 1e-12,
         max_covariance: 1e8,
         range: (0.0, 100.0),
+        detection: None,
     }
 }
 

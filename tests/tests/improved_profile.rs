@@ -13,8 +13,7 @@ fn run(name: &str, duration: Option<f64>) -> RunMetrics {
     let path = workspace_root().join(format!("scenarios/improved/{name}.toml"));
     let mut sc = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
     if let Some(d) = duration {
-        sc.run.samples = (d * sc.run.control_rate).round() as usize;
-        sc.run.duration = sc.run.samples as f64 / sc.run.control_rate;
+        sc.run.shorten((d * sc.run.control_rate).round() as usize);
     }
     let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
     metrics(&o.trajectory, sc.run.payload, 0.0).unwrap_or_else(|e| panic!("{name}: {e}"))

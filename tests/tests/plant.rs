@@ -130,7 +130,7 @@ fn scenario_files(dir: &Path, out: &mut Vec<PathBuf>) {
 }
 
 #[test]
-fn every_shipped_scenario_keeps_the_momentum_zero() {
+fn every_shipped_scenario_conserves_the_momentum() {
     let mut files = Vec::new();
     scenario_files(&workspace_root().join("scenarios"), &mut files);
     files.sort();
@@ -147,11 +147,16 @@ fn every_shipped_scenario_keeps_the_momentum_zero() {
                     let s = run_scenario(&sc, &mut |_, _| {})
                         .unwrap_or_else(|e| panic!("{e}"))
                         .summary;
+                    // Arm, captured targets and released masses together (zero initial
+                    // momentum: without events this is the arm's |P|).
                     assert!(
-                        s.max_abs_momentum().expect("free-floating") < 1e-6,
+                        s.max_momentum_drift.expect("free-floating") < 1e-6,
                         "{}: {s:?}",
                         f.display()
                     );
+                    if s.events.is_empty() {
+                        assert!(s.max_abs_momentum().expect("free-floating") < 1e-6);
+                    }
                 }
             });
         }

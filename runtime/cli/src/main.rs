@@ -56,8 +56,8 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = number)]
         payload: Option<f64>,
     },
-    /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved):
-    /// per-run outputs, DIR/summary.json and DIR/report.md.
+    /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved,
+    /// scenarios/capture): per-run outputs, DIR/summary.json and DIR/report.md.
     Reproduce {
         /// Output directory.
         #[arg(long, default_value = "results")]
@@ -249,7 +249,7 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
 }
 
 fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
-    const PROFILES: [&str; 2] = ["paper", "improved"];
+    const PROFILES: [&str; 3] = ["paper", "improved", "capture"];
     if let Some(d) = duration {
         if !(d.is_finite() && d > 0.0) {
             eprintln!("error: --duration: must be a time in s > 0, got {d}");
@@ -257,7 +257,7 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
         }
     }
     let allowed =
-        "give the directory holding the profile directories paper/ and improved/ of scenario files";
+        "give the directory holding the profile directories paper/, improved/ and capture/ of scenario files";
     if !scenarios.is_dir() {
         return bad_argument("--scenarios", scenarios, "not a directory", allowed);
     }
@@ -271,7 +271,7 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
         return bad_argument(
             "--scenarios",
             scenarios,
-            "no scenario file (*.toml) in its paper/ or improved/",
+            "no scenario file (*.toml) in its paper/, improved/ or capture/",
             allowed,
         );
     }

@@ -672,6 +672,135 @@ fn scenario_momentum_estimator_on_fixed_base() {
     );
 }
 
+/// GOOD followed by `[[events]]` tables.
+fn good_events(events: &str) -> String {
+    format!("{GOOD}\n{events}")
+}
+
+const CAPTURE: &str =
+    "[[events]]\nt = 0.05\nkind = \"capture\"\nmass = 5.0\nvelocity = [0.1, 0.0]\n";
+
+#[test]
+fn scenario_event_time_outside_run() {
+    scenario_row(
+        "scenario_event_time_outside_run",
+        &good_events(&CAPTURE.replace("t = 0.05", "t = 5.0")),
+        &["events[0].t", "0 < t < duration = 0.1 s", "got 5"],
+    );
+}
+
+#[test]
+fn scenario_event_between_samples() {
+    scenario_row(
+        "scenario_event_between_samples",
+        &good_events(&CAPTURE.replace("t = 0.05", "t = 0.0505")),
+        &[
+            "events[0].t",
+            "must be on a control sample",
+            "the nearest are 0.05 and 0.051 s",
+        ],
+    );
+}
+
+#[test]
+fn scenario_events_out_of_order() {
+    scenario_row(
+        "scenario_events_out_of_order",
+        &good_events(&format!(
+            "{CAPTURE}[[events]]\nt = 0.03\nkind = \"set-payload\"\nmass = 2.0\n"
+        )),
+        &[
+            "events[1].t",
+            "later than the event before it (t = 0.05 s)",
+            "got 0.03",
+        ],
+    );
+}
+
+#[test]
+fn scenario_event_unknown_kind() {
+    scenario_row(
+        "scenario_event_unknown_kind",
+        &good_events(&CAPTURE.replace("\"capture\"", "\"grab\"")),
+        &["events", "grab", "capture", "release", "set-payload"],
+    );
+}
+
+#[test]
+fn scenario_event_missing_field() {
+    scenario_row(
+        "scenario_event_missing_field",
+        &good_events(&CAPTURE.replace("velocity = [0.1, 0.0]\n", "")),
+        &["events", "velocity"],
+    );
+}
+
+#[test]
+fn scenario_event_negative_mass() {
+    scenario_row(
+        "scenario_event_negative_mass",
+        &good_events(&CAPTURE.replace("mass = 5.0", "mass = -1.0")),
+        &["events[0].mass", "finite mass >= 0 kg", "got -1"],
+    );
+}
+
+#[test]
+fn scenario_event_velocity_length() {
+    scenario_row(
+        "scenario_event_velocity_length",
+        &good_events(&CAPTURE.replace("[0.1, 0.0]", "[0.1]")),
+        &["events[0].velocity", "needs 2 values", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_event_release_more_than_carried() {
+    scenario_row(
+        "scenario_event_release_more_than_carried",
+        &good_events("[[events]]\nt = 0.05\nkind = \"release\"\nremaining = 2.0\n"),
+        &["events[0].remaining", "below the 1.5 kg carried", "got 2"],
+    );
+}
+
+#[test]
+fn scenario_event_above_max_payload() {
+    scenario_row(
+        "scenario_event_above_max_payload",
+        &good_events(&CAPTURE.replace("mass = 5.0", "mass = 50.0")),
+        &["events[0].mass", "payload of 51.5 kg", "max_mass = 20 kg"],
+    );
+}
+
+#[test]
+fn scenario_payload_above_max_payload() {
+    scenario_row(
+        "scenario_payload_above_max_payload",
+        &good_with("payload = 1.5", "payload = 25.0"),
+        &["plant.payload", "max_mass = 20 kg", "got 25"],
+    );
+}
+
+#[test]
+fn scenario_estimator_window_without_momentum_change() {
+    scenario_row(
+        "scenario_estimator_window_without_momentum_change",
+        &paper_with("kind = \"wrlsm\"", "kind = \"wrlsm\"\nwindow = 0.1"),
+        &["controller.estimator.window", "\"momentum-change\" only"],
+    );
+}
+
+#[test]
+fn scenario_detection_threshold_out_of_range() {
+    scenario_row(
+        "scenario_detection_threshold_out_of_range",
+        &paper_with(
+            "kind = \"wrlsm\"",
+            "kind = \"wrlsm\"\ndetection = { drift = 0.25, threshold = -1.0 }",
+        ),
+        &["controller.estimator.detection.threshold", "got -1"],
+    );
+}
+
 #[test]
 fn scenario_zero_momentum_on_fixed_base() {
     scenario_row(
@@ -1352,7 +1481,7 @@ fn cli_reproduce_missing_scenarios() {
         2,
         &[
             "--scenarios nowhere: not a directory",
-            "profile directories paper/ and improved/",
+            "profile directories paper/, improved/ and capture/",
         ],
     );
 }
@@ -1364,7 +1493,7 @@ fn cli_reproduce_no_profiles() {
         &|d| std::fs::create_dir_all(d.join("empty/other")).expect("mkdir"),
         &["reproduce", "--scenarios", "empty", "--out", "out"],
         2,
-        &["--scenarios empty: no scenario file (*.toml) in its paper/ or improved/"],
+        &["--scenarios empty: no scenario file (*.toml) in its paper/, improved/ or capture/"],
     );
 }
 

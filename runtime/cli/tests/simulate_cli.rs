@@ -45,14 +45,14 @@ fn writes_trajectory_and_summary() {
         lines.next(),
         Some(
             "t,x0,y0,theta0,theta1,theta2,q11,q12,q21,q22,x0_dot,y0_dot,theta0_dot,theta1_dot,theta2_dot,\
-q11_dot,q12_dot,q21_dot,q22_dot,tau1,tau2,energy,px,py,l0"
+q11_dot,q12_dot,q21_dot,q22_dot,tau1,tau2,energy,px,py,l0,payload"
         )
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 51, "0 to 0.5 s at 100 Hz");
     for r in &rows {
         let values: Vec<f64> = r.split(',').map(|v| v.parse().expect("number")).collect();
-        assert_eq!(values.len(), 25);
+        assert_eq!(values.len(), 26);
         assert!(values.iter().all(|v| v.is_finite()));
     }
     let last: Vec<f64> = rows[50]

@@ -8,7 +8,9 @@
 //! tracking differentiators. Any model: the base coordinates, joints and modes are the
 //! generated crate's; an all-rigid arm has no fast subsystem and refuses the LQR.
 
-use super::payload_estimator::{regression_rows, PayloadEstimator, Regression, RegressionBuffers};
+use super::payload_estimator::{
+    regression_rows, PayloadEstimator, Regression, RegressionBuffers, UpdateStatus,
+};
 use super::rbf_network::{RbfLayout, RbfNetwork};
 use super::settings::{ControllerSettings, InverseDynamics, LqrSettings, Manifold, Startup};
 use super::tracking_differentiator::{CascadedTd, TdError};
@@ -103,6 +105,7 @@ pub struct CompositeController<
     gain: Option<CareSolution<NX, NR>>,
     ws: JointSpaceWorkspace<N>,
     buffers: RegressionBuffers<N>,
+    detections: Vec<f64>,
     tick: usize,
     last_tau: [f64; NR],
     theta0: [f64; NR],
@@ -146,8 +149,8 @@ fn check_settings<M: GeneratedModel<N>, const N: usize, const NR: usize, const N
         sized("lqr.q", 2 * NF, lqr.q.len())?;
         sized("lqr.r", NR, lqr.r.len())?;
     }
-    if let Some((Regression::Momentum, _)) = settings.estimator {
-        if !M::FREE_FLOATING {
+    if let Some((kind, _)) = &settings.estimator {
+        if kind.uses_momentum() && !M::FREE_FLOATING {
             return Err(ControlError::Unsupported(
                 "the momentum regression needs a free-floating base; use the equations of motion (wrlsm)",
             ));
@@ -190,6 +193,11 @@ impl<
             .estimator
             .clone()
             .map(|(kind, s)| (kind, PayloadEstimator::new(s)));
+        let buffers = RegressionBuffers::new(
+            estimator
+                .as_ref()
+                .map_or(Regression::Momentum, |(kind, _)| *kind),
+        );
         // Network input x = (θ0, θ1, …, θn) on a free-floating base (eq. 32), the joint angles
         // alone on a fixed one.
         let inputs = usize::from(M::FREE_FLOATING) + NR;
@@ -210,7 +218,8 @@ impl<
             network_input: vec![0.0; inputs],
             gain: None,
             ws: JointSpaceWorkspace::default(),
-            buffers: RegressionBuffers::default(),
+            buffers,
+            detections: Vec::new(),
             tick: 0,
             last_tau: [0.0; NR],
             theta0,
@@ -240,7 +249,7 @@ impl<
     ) -> Result<Diagnostics<NR>, ControlError> {
         let (rate, acc) = self.rates(meas);
         if self.tick.is_multiple_of(self.settings.estimator_every) {
-            self.estimate(meas.zeta, &rate, &acc);
+            self.estimate(t, meas.zeta, &rate, &acc);
         }
         let m_hat = self.payload_estimate();
         let path = self.path(t);
@@ -307,7 +316,7 @@ impl<
     }
 
     /// One estimator update from the torque applied over the last period.
-    fn estimate(&mut self, zeta: &[f64; N], rate: &[f64; N], acc: &[f64; N]) {
+    fn estimate(&mut self, t: f64, zeta: &[f64; N], rate: &[f64; N], acc: &[f64; N]) {
         let Some((kind, est)) = &mut self.estimator else {
             return;
         };
@@ -324,7 +333,17 @@ impl<
             &mut phi,
             &mut eta,
         );
-        est.update(&phi[..rows], &eta[..rows]);
+        if rows > 0
+            && est.update_checked(&phi[..rows], &eta[..rows]) == UpdateStatus::ChangeDetected
+        {
+            self.buffers.forget();
+            self.detections.push(t);
+        }
+    }
+
+    /// Times (s) at which the estimator detected a payload change.
+    pub fn detections(&self) -> &[f64] {
+        &self.detections
     }
 
     /// θd, θ̇d, θ̈d of the path at `t`.

@@ -1,4 +1,5 @@
 //! The full plant and its joint-space reduction, on a generated model.
 
+pub mod impact;
 pub mod joint_space;
 pub mod plant;

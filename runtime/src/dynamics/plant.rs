@@ -45,8 +45,8 @@ pub enum PlantError {
     },
 }
 
-/// Immutable plant parameters.
-#[derive(Clone, Debug)]
+/// Plant parameters: immutable within a run, except the payload mass at a payload event.
+#[derive(Debug)]
 pub struct Plant<M, const N: usize> {
     /// True payload mass (kg).
     pub payload: f64,
@@ -85,6 +85,18 @@ impl<const N: usize> Default for PlantWorkspace<N> {
             ch: [[0.0; N]; N],
             c0: [0.0; N],
             cc: [0.0; N],
+        }
+    }
+}
+
+impl<M, const N: usize> Clone for Plant<M, N> {
+    fn clone(&self) -> Self {
+        Plant {
+            payload: self.payload,
+            damping: self.damping,
+            disturbance: self.disturbance,
+            joints: self.joints.clone(),
+            _model: PhantomData,
         }
     }
 }
@@ -154,22 +166,26 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
                 - M::STIFFNESS[i] * zeta[i]
                 - self.damping[i] * zeta_dot[i];
         }
-        // M = M0 + m·Cm into m0's buffer (lower triangle), then factor in place.
-        for i in 0..N {
-            for j in 0..=i {
-                ws.m0[i][j] += m * ws.cm[i][j];
-            }
-        }
-        cholesky::factor(&mut ws.m0).map_err(|_| PlantError::SingularMassMatrix)?;
+        factor_in_place(ws, m)?;
         cholesky::solve(&ws.m0, &mut rhs);
         Ok(Vector::<N>::from(rhs))
     }
 
-    /// Total energy T + V.
-    pub fn energy(&self, ws: &mut PlantWorkspace<N>, zeta: &[f64; N], zeta_dot: &[f64; N]) -> f64 {
+    /// Kinetic energy ½ ζ̇ᵀ M ζ̇.
+    pub fn kinetic_energy(
+        &self,
+        ws: &mut PlantWorkspace<N>,
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+    ) -> f64 {
         let m = mass_matrix::<M, N>(zeta, self.payload, ws);
         let v = Vector::<N>::from(*zeta_dot);
-        let kinetic = 0.5 * v.dot(&(m * v));
+        0.5 * v.dot(&(m * v))
+    }
+
+    /// Total energy T + V.
+    pub fn energy(&self, ws: &mut PlantWorkspace<N>, zeta: &[f64; N], zeta_dot: &[f64; N]) -> f64 {
+        let kinetic = self.kinetic_energy(ws, zeta, zeta_dot);
         let potential: f64 = (0..N)
             .map(|i| 0.5 * M::STIFFNESS[i] * zeta[i] * zeta[i])
             .sum();
@@ -192,6 +208,20 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         let p = m * Vector::<N>::from(*zeta_dot);
         Some([p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]])
     }
+}
+
+/// M = M0 + m·Cm from the M0, Cm in `ws`, into m0's buffer (lower triangle), factored there
+/// (LDLᵀ, for `cholesky::solve`).
+pub(crate) fn factor_in_place<const N: usize>(
+    ws: &mut PlantWorkspace<N>,
+    payload: f64,
+) -> Result<(), PlantError> {
+    for i in 0..N {
+        for j in 0..=i {
+            ws.m0[i][j] += payload * ws.cm[i][j];
+        }
+    }
+    cholesky::factor(&mut ws.m0).map_err(|_| PlantError::SingularMassMatrix)
 }
 
 /// M = M0 + m·Cm as a matrix (both are symmetric, so row- and column-major agree).

@@ -143,6 +143,11 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
+    /// Forgets the last adaptive step size, as at the start: after a jump in the state.
+    pub fn restart(&mut self) {
+        self.step = None;
+    }
+
     /// Advances `y` from `t0` to `t1` with `f(t, y) = dy/dt`.
     pub fn advance<E>(
         &mut self,

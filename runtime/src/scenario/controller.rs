@@ -7,7 +7,7 @@ use super::schema::{
 };
 use super::Scenario;
 use crate::control::path::Path;
-use crate::control::payload_estimator::{EstimatorSettings, Regression};
+use crate::control::payload_estimator::{ChangeDetection, EstimatorSettings, Regression};
 use crate::control::settings::{
     ControllerSettings, InverseDynamics, LqrSettings, Manifold, NetworkSettings, Startup,
 };
@@ -204,20 +204,65 @@ fn estimator(
                 .into(),
         ));
     }
+    let every = est.every.unwrap_or(1);
+    if !(1..=1_000_000).contains(&every) {
+        return Err(ck.error(
+            "controller.estimator.every",
+            format!("must be an integer >= 1, got {every}"),
+        ));
+    }
+    // Time between estimator updates.
+    let period = every as f64 / ck.sc.run.control_rate;
+    if est.window.is_some() && est.kind != RawEstimatorKind::MomentumChange {
+        return Err(ck.error(
+            "controller.estimator.window",
+            "is the differencing window of kind = \"momentum-change\" only; remove it".into(),
+        ));
+    }
     let kind = match est.kind {
         RawEstimatorKind::Wrlsm => Regression::EquationsOfMotion,
         RawEstimatorKind::Momentum | RawEstimatorKind::Frozen => Regression::Momentum,
+        RawEstimatorKind::MomentumChange => {
+            let window = ck.scalar(
+                "controller.estimator.window",
+                est.window.unwrap_or(0.1),
+                period,
+                100.0,
+            )?;
+            Regression::MomentumChange {
+                lag: (window / period).round() as usize,
+            }
+        }
     };
-    if est.kind == RawEstimatorKind::Momentum && !shape.free_floating {
+    if kind.uses_momentum() && est.kind != RawEstimatorKind::Frozen && !shape.free_floating {
         return Err(ck.error(
             "controller.estimator.kind",
             format!(
-                "\"momentum\" regresses the base momentum and model {} has a fixed base; use \"wrlsm\"",
+                "\"momentum\" and \"momentum-change\" regress the base momentum and model {} has a fixed base; use \"wrlsm\"",
                 ck.sc.model
             ),
         ));
     }
-    let rows = if kind == Regression::Momentum {
+    let detection = match &est.detection {
+        None => None,
+        Some(d) => Some(ChangeDetection {
+            drift: ck.scalar("controller.estimator.detection.drift", d.drift, 0.0, 1e4)?,
+            threshold: ck.scalar(
+                "controller.estimator.detection.threshold",
+                d.threshold,
+                1e-12,
+                1e6,
+            )?,
+            covariance: ck.scalar(
+                "controller.estimator.detection.covariance",
+                d.covariance.unwrap_or(1e6),
+                1e-12,
+                1e15,
+            )?,
+            period,
+        }),
+    };
+    let rows = if kind.uses_momentum() {
         shape.base
     } else {
         shape.dof
@@ -243,13 +288,6 @@ fn estimator(
         return Err(ck.error(
             "controller.estimator.range",
             format!("must be [min, max] with 0 <= min < max, got {range:?}"),
-        ));
-    }
-    let every = est.every.unwrap_or(1);
-    if !(1..=1_000_000).contains(&every) {
-        return Err(ck.error(
-            "controller.estimator.every",
-            format!("must be an integer >= 1, got {every}"),
         ));
     }
     let settings = EstimatorSettings {
@@ -280,6 +318,7 @@ fn estimator(
             1e15,
         )?,
         range: (range[0], range[1]),
+        detection,
     };
     if frozen {
         Ok((None, 1))

@@ -11,8 +11,11 @@ use crate::input::{number, InputError, Source};
 use crate::model::Shape;
 use crate::numerics::integrator::Method;
 use crate::sim::engine::{Control, RunConfig, MAX_ABS_COORDINATE};
+use crate::sim::events::{Event, EventKind};
 use crate::sim::open_loop::Input;
-use schema::{RawController, RawDisturbance, RawInitial, RawInput, RawIntegrator, RawScenario};
+use schema::{
+    RawController, RawDisturbance, RawEvent, RawInitial, RawInput, RawIntegrator, RawScenario,
+};
 use std::path::{Path, PathBuf};
 
 pub use crate::control::path::RawPath;
@@ -25,6 +28,8 @@ pub const MAX_RATE: f64 = 1.0e6;
 pub const MAX_SAMPLES: usize = 1_000_000_000;
 /// Most trajectory rows in one run (the trajectory is held in memory).
 pub const MAX_ROWS: usize = 2_000_000;
+/// Largest target speed a capture accepts (m/s).
+pub const MAX_TARGET_SPEED: f64 = 1.0e3;
 
 /// A validated scenario; its sizes are checked against the model by [`Scenario::run_config`].
 #[derive(Clone, Debug, PartialEq)]
@@ -109,6 +114,12 @@ impl Scenario {
             raw.input.unwrap_or(RawInput::Zero),
             timing.control_rate,
         )?;
+        let events = events(
+            &src,
+            raw.events.as_deref().unwrap_or_default(),
+            &timing,
+            payload,
+        )?;
         Ok(Scenario {
             file: file.to_string(),
             text: text.to_string(),
@@ -127,6 +138,7 @@ impl Scenario {
                 zeta,
                 zeta_dot,
                 zero_momentum: initial.zero_momentum.unwrap_or(false),
+                events,
                 control: Control::OpenLoop(input),
             },
             controller: raw.controller,
@@ -203,6 +215,32 @@ impl Scenario {
                 return Err(self.error(
                     field,
                     format!("needs {} values (one per joint), got {n}", shape.joints),
+                ));
+            }
+        }
+        let mut carried = run.payload;
+        if carried > shape.max_payload {
+            return Err(self.error(
+                "plant.payload",
+                format!(
+                    "must not exceed model {}'s max_mass = {} kg, got {carried}",
+                    self.model, shape.max_payload
+                ),
+            ));
+        }
+        for (i, event) in run.events.iter().enumerate() {
+            carried = event.kind.payload_after(carried);
+            if carried > shape.max_payload {
+                let field = match event.kind {
+                    EventKind::SetPayload { .. } | EventKind::Capture { .. } => "mass",
+                    EventKind::Release { .. } => "remaining",
+                };
+                return Err(self.error(
+                    &format!("events[{i}].{field}"),
+                    format!(
+                        "gives a payload of {carried} kg, above model {}'s max_mass = {} kg",
+                        self.model, shape.max_payload
+                    ),
                 ));
             }
         }
@@ -303,6 +341,131 @@ fn timing(src: &Source, raw: &RawScenario) -> Result<Timing, InputError> {
         output_every,
         samples,
     })
+}
+
+/// The `[[events]]`: each on a control sample strictly inside the run, in increasing time,
+/// with masses and velocities in range (the model's payload bound is checked with the model).
+fn events(
+    src: &Source,
+    raw: &[RawEvent],
+    timing: &Timing,
+    payload: f64,
+) -> Result<Vec<Event>, InputError> {
+    let mut out: Vec<Event> = Vec::with_capacity(raw.len());
+    let mut carried = payload;
+    for (i, e) in raw.iter().enumerate() {
+        let field = |name: &str| format!("events[{i}].{name}");
+        let t = match e {
+            RawEvent::Capture { t, .. }
+            | RawEvent::Release { t, .. }
+            | RawEvent::SetPayload { t, .. } => *t,
+        };
+        let f = timing.control_rate;
+        if !(t.is_finite() && t > 0.0 && t < timing.duration) {
+            return Err(src.error(
+                &field("t"),
+                format!(
+                    "must be a time inside the run, 0 < t < duration = {} s, got {}",
+                    timing.duration,
+                    number(t)
+                ),
+            ));
+        }
+        let exact = t * f;
+        let sample = exact.round() as usize;
+        if sample == 0 || sample >= timing.samples {
+            return Err(src.error(
+                &field("t"),
+                format!(
+                    "must be on a control sample inside the run, 1/{f} s <= t < duration = {} s, got {t}",
+                    timing.duration
+                ),
+            ));
+        }
+        if (exact - sample as f64).abs() > 1e-9 * exact.max(1.0) {
+            return Err(src.error(
+                &field("t"),
+                format!(
+                    "must be on a control sample (a multiple of 1/{f} s; events happen between two integration intervals), got {t}; the nearest are {} and {} s",
+                    exact.floor() / f,
+                    exact.ceil() / f
+                ),
+            ));
+        }
+        if let Some(last) = out.last() {
+            if sample <= last.sample {
+                return Err(src.error(
+                    &field("t"),
+                    format!(
+                        "must be later than the event before it (t = {} s), got {t}",
+                        last.sample as f64 / f
+                    ),
+                ));
+            }
+        }
+        let mass = |name: &str, m: f64| {
+            if m.is_finite() && m >= 0.0 {
+                Ok(m)
+            } else {
+                Err(src.error(
+                    &field(name),
+                    format!("must be a finite mass >= 0 kg, got {}", number(m)),
+                ))
+            }
+        };
+        let kind = match e {
+            RawEvent::Capture {
+                mass: m, velocity, ..
+            } => {
+                let m = mass("mass", *m)?;
+                if m == 0.0 {
+                    return Err(src.error(&field("mass"), "a captured target needs a mass > 0 kg"));
+                }
+                let v: [f64; 2] = velocity.as_slice().try_into().map_err(|_| {
+                    src.error(
+                        &field("velocity"),
+                        format!(
+                            "needs 2 values (the target's inertial vx, vy in m/s), got {}",
+                            velocity.len()
+                        ),
+                    )
+                })?;
+                for (j, x) in v.iter().enumerate() {
+                    if !(x.is_finite() && x.abs() <= MAX_TARGET_SPEED) {
+                        return Err(src.error(
+                            &format!("events[{i}].velocity[{j}]"),
+                            format!(
+                                "must be a finite speed within ±{MAX_TARGET_SPEED} m/s, got {}",
+                                number(*x)
+                            ),
+                        ));
+                    }
+                }
+                EventKind::Capture {
+                    mass: m,
+                    velocity: v,
+                }
+            }
+            RawEvent::Release { remaining, .. } => {
+                let r = mass("remaining", remaining.unwrap_or(0.0))?;
+                if r >= carried {
+                    return Err(src.error(
+                        &field("remaining"),
+                        format!(
+                            "must be below the {carried} kg carried at t = {t} s (a release lets some mass go), got {r}"
+                        ),
+                    ));
+                }
+                EventKind::Release { remaining: r }
+            }
+            RawEvent::SetPayload { mass: m, .. } => EventKind::SetPayload {
+                mass: mass("mass", *m)?,
+            },
+        };
+        carried = kind.payload_after(carried);
+        out.push(Event { sample, kind });
+    }
+    Ok(out)
 }
 
 /// Payload, modal damping ratios and disturbance of the true plant.

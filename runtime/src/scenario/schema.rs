@@ -18,6 +18,25 @@ pub(super) struct RawScenario {
     pub(super) input: Option<RawInput>,
     pub(super) controller: Option<RawController>,
     pub(super) path: Option<RawPath>,
+    pub(super) events: Option<Vec<RawEvent>>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "kebab-case")]
+pub(super) enum RawEvent {
+    Capture {
+        t: f64,
+        mass: f64,
+        velocity: Vec<f64>,
+    },
+    Release {
+        t: f64,
+        remaining: Option<f64>,
+    },
+    SetPayload {
+        t: f64,
+        mass: f64,
+    },
 }
 
 #[derive(Deserialize, Clone, Debug, PartialEq)]
@@ -80,6 +99,7 @@ pub(super) struct RawTd {
 pub(super) enum RawEstimatorKind {
     Wrlsm,
     Momentum,
+    MomentumChange,
     Frozen,
 }
 
@@ -94,6 +114,16 @@ pub(super) struct RawEstimator {
     pub(super) row_weights: Option<Vec<f64>>,
     pub(super) min_excitation: Option<f64>,
     pub(super) max_covariance: Option<f64>,
+    pub(super) window: Option<f64>,
+    pub(super) detection: Option<RawDetection>,
+}
+
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawDetection {
+    pub(super) drift: f64,
+    pub(super) threshold: f64,
+    pub(super) covariance: Option<f64>,
 }
 
 #[derive(Deserialize, Clone, Debug, PartialEq)]

@@ -105,9 +105,23 @@ impl<
                 ("estimator_skipped_non_finite", e.non_finite),
                 ("estimator_saturated", e.saturated),
                 ("estimator_covariance_capped", e.covariance_capped),
+                ("estimator_change_detections", e.detections),
             ],
             None => Vec::new(),
         }
+    }
+
+    fn marks(&self) -> Vec<(&'static str, Vec<f64>)> {
+        match self.controller.estimator() {
+            Some(e) if e.detects_changes() => {
+                vec![("change_detections", self.controller.detections().to_vec())]
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    fn payload_changed(&mut self, payload: f64) {
+        self.true_payload = payload;
     }
 
     fn columns(&self) -> Vec<String> {

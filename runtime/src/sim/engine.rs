@@ -2,6 +2,7 @@
 //! [`Driver`] choosing the torques at each sample (zero-order hold), the integrator between
 //! samples, and the typed trajectory and summary that come out.
 
+use super::events::{self, Event};
 use super::open_loop::Input;
 use super::output::{Summary, Trajectory};
 use crate::control::composite::ControlError;
@@ -58,8 +59,21 @@ pub struct RunConfig {
     pub zeta_dot: Vec<f64>,
     /// Replace the base velocities so that the initial momentum is zero.
     pub zero_momentum: bool,
+    /// Payload events, in increasing sample order, each at a sample in 1..samples.
+    pub events: Vec<Event>,
     /// Who chooses the torques.
     pub control: Control,
+}
+
+impl RunConfig {
+    /// Caps the run at `samples` control samples (at least one): the duration follows, and
+    /// the payload events from the new end on are dropped.
+    pub fn shorten(&mut self, samples: usize) {
+        self.samples = samples.clamp(1, self.samples);
+        self.duration = self.samples as f64 / self.control_rate;
+        let end = self.samples;
+        self.events.retain(|e| e.sample < end);
+    }
 }
 
 /// What stopped a run that had started.
@@ -107,6 +121,12 @@ pub enum Failure {
     /// The controller failed.
     #[error(transparent)]
     Control(#[from] ControlError),
+    /// A payload event met a singular mass matrix.
+    #[error("{source} at the payload event")]
+    Event {
+        /// What failed.
+        source: PlantError,
+    },
     /// Zero initial momentum could not be imposed.
     #[error("the base block of the mass matrix is singular")]
     SingularBase,
@@ -133,6 +153,13 @@ pub enum SimError {
         expected: usize,
         /// Values given.
         got: usize,
+    },
+    /// Payload events out of order or outside the run (library callers; scenarios are checked
+    /// with file and line first).
+    #[error("events: samples must increase strictly and lie in 1..{samples}")]
+    Events {
+        /// Samples in the run.
+        samples: usize,
     },
     /// The run failed: divergence, singular mass matrix, controller (exit code 1).
     #[error("t = {} s: {failure}", seconds(*.time))]
@@ -210,6 +237,14 @@ pub trait Driver<const N: usize> {
     fn counters(&self) -> Vec<(&'static str, u64)> {
         Vec::new()
     }
+    /// Times (s) of what the driver noticed, by name, for summary.json (a closed loop: the
+    /// estimator's payload-change detections).
+    fn marks(&self) -> Vec<(&'static str, Vec<f64>)> {
+        Vec::new()
+    }
+    /// The true payload after a payload event. For the driver's record columns only: a
+    /// controller must not read it.
+    fn payload_changed(&mut self, _payload: f64) {}
 }
 
 /// Checks the configuration's vector lengths against model `M`.
@@ -237,6 +272,16 @@ pub fn check_config<M: GeneratedModel<N>, const N: usize>(
     if !config.damping.is_empty() {
         sized("plant.damping", M::MODES, config.damping.len())?;
     }
+    let ordered = config.events.windows(2).all(|w| w[0].sample < w[1].sample);
+    let inside = config
+        .events
+        .iter()
+        .all(|e| (1..config.samples).contains(&e.sample));
+    if !(ordered && inside) {
+        return Err(SimError::Events {
+            samples: config.samples,
+        });
+    }
     if let Control::OpenLoop(input) = &config.control {
         if let Some((n, field)) = input.joints() {
             sized(field, M::JOINTS, n)?;
@@ -254,6 +299,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
 ) -> Result<Outcome, SimError> {
     let start = std::time::Instant::now();
     check_config::<M, N>(config)?;
+    let mut plant = plant.clone();
     let mut y = initial_state::<M, N>(config)?;
     let mut ws = PlantWorkspace::<N>::default();
     let mut integrator = Integrator::<N>::new(config.method);
@@ -270,9 +316,18 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
     // Sample instants k/f, correctly rounded (k·(1/f) would print 0.030000000000000002).
     let instant = |k: usize| k as f64 / config.control_rate;
     let mut row = Vec::with_capacity(trajectory.width());
+    let mut pending = config.events.iter().peekable();
     for k in 0..=config.samples {
         let t = instant(k);
         check_state::<M, N>(&y).map_err(|f| SimError::at(t, f))?;
+        if let Some(event) = pending.next_if(|e| e.sample == k) {
+            let record = events::apply(event.kind, t, &mut plant, &mut ws, &mut y)
+                .map_err(|f| SimError::at(t, f))?;
+            // No step straddles the jump: the adaptive integrator starts afresh from here.
+            integrator.restart();
+            driver.payload_changed(plant.payload);
+            summary.record_event(record);
+        }
         driver
             .torques(k, t, &y, &mut tau)
             .map_err(|f| SimError::at(t, f))?;
@@ -292,6 +347,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             if let Some(p) = momentum {
                 row.extend_from_slice(&p);
             }
+            row.push(plant.payload);
             summary.record_row(energy, momentum);
             driver
                 .values(t, &y, &mut row)
@@ -302,7 +358,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             break;
         }
         let t1 = instant(k + 1);
-        step(plant, &mut ws, &mut integrator, t, t1, &tau, &mut y)
+        step(&plant, &mut ws, &mut integrator, t, t1, &tau, &mut y)
             .map_err(|f| SimError::at(t, f))?;
         if k % 64 == 0 {
             progress(k, config.samples);
@@ -314,6 +370,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         &y.zeta,
         &integrator.stats,
         driver.counters(),
+        driver.marks(),
         start.elapsed().as_secs_f64(),
     );
     Ok(Outcome {

@@ -3,5 +3,6 @@
 
 pub mod closed_loop;
 pub mod engine;
+pub mod events;
 pub mod open_loop;
 pub mod output;

@@ -2,6 +2,7 @@
 //! [`Summary`] (summary.json), and the one atomic writer every output file goes through.
 
 use super::engine::{Outcome, RunConfig, SimError};
+use super::events::EventRecord;
 use crate::model::GeneratedModel;
 use crate::numerics::integrator::{Method, Stats};
 use serde::Serialize;
@@ -39,6 +40,14 @@ pub struct Summary {
     /// Largest |l0| about the inertial origin (N·m·s).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_abs_l0: Option<f64>,
+    /// Largest |P(t) − P(0) − P_exchanged(t)| of the momentum's components over the rows, with
+    /// P_exchanged the momentum payload events brought in (targets) or took away (released
+    /// masses): the conservation error of arm, targets and released masses together.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_momentum_drift: Option<f64>,
+    /// The payload events, in order, with the momentum and energy across each.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<EventRecord>,
     /// T + V at t = 0 (J).
     pub energy_initial: f64,
     /// T + V at the end (J).
@@ -52,6 +61,14 @@ pub struct Summary {
     /// What the driver counted (a closed loop: the estimator's skipped and clamped updates).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub controller_counters: BTreeMap<String, u64>,
+    /// When the driver noticed things (a closed loop: the estimator's change detections, s).
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub controller_marks: BTreeMap<String, Vec<f64>>,
+    /// Momentum of the first row and the momentum exchanged since, for the drift.
+    #[serde(skip)]
+    momentum_reference: Option<[f64; 3]>,
+    #[serde(skip)]
+    exchanged: [f64; 3],
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
     pub wall_s: f64,
 }
@@ -73,12 +90,17 @@ impl Summary {
             max_abs_px: momentum,
             max_abs_py: momentum,
             max_abs_l0: momentum,
+            max_momentum_drift: momentum,
+            events: Vec::new(),
             energy_initial: energy,
             energy_final: 0.0,
             max_abs_energy_change: 0.0,
             max_abs_tau: vec![0.0; M::JOINTS],
             final_zeta: vec![],
             controller_counters: BTreeMap::new(),
+            controller_marks: BTreeMap::new(),
+            momentum_reference: None,
+            exchanged: [0.0; 3],
             wall_s: 0.0,
         }
     }
@@ -95,8 +117,23 @@ impl Summary {
         }
     }
 
-    /// Keeps the largest momenta and energy change over the output rows.
+    /// Keeps a payload event and the momentum it exchanged.
+    pub fn record_event(&mut self, record: EventRecord) {
+        for (x, e) in self.exchanged.iter_mut().zip(record.exchanged) {
+            *x += e;
+        }
+        self.events.push(record);
+    }
+
+    /// Keeps the largest momenta, momentum drift and energy change over the output rows.
     pub fn record_row(&mut self, energy: f64, momentum: Option<[f64; 3]>) {
+        if let Some(p) = momentum {
+            let p0 = *self.momentum_reference.get_or_insert(p);
+            let drift = (0..3)
+                .map(|i| (p[i] - p0[i] - self.exchanged[i]).abs())
+                .fold(0.0, f64::max);
+            self.max_momentum_drift = self.max_momentum_drift.map(|d| d.max(drift));
+        }
         if let Some([px, py, l0]) = momentum {
             for (m, v) in [
                 (&mut self.max_abs_px, px),
@@ -118,6 +155,7 @@ impl Summary {
         zeta: &[f64],
         stats: &Stats,
         counters: Vec<(&'static str, u64)>,
+        marks: Vec<(&'static str, Vec<f64>)>,
         wall_s: f64,
     ) {
         self.energy_final = energy;
@@ -129,6 +167,7 @@ impl Summary {
             .into_iter()
             .map(|(k, v)| (k.to_string(), v))
             .collect();
+        self.controller_marks = marks.into_iter().map(|(k, v)| (k.to_string(), v)).collect();
         self.wall_s = wall_s;
     }
 }
@@ -150,8 +189,8 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// Columns t, coordinates, rates, torques, energy, the momenta (free-floating), then the
-    /// driver's; room for `rows` rows.
+    /// Columns t, coordinates, rates, torques, energy, the momenta (free-floating), the true
+    /// payload, then the driver's; room for `rows` rows.
     pub fn new(
         coordinates: &[&str],
         joints: usize,
@@ -167,6 +206,7 @@ impl Trajectory {
         if free_floating {
             columns.extend(["px", "py", "l0"].map(String::from));
         }
+        columns.push("payload".into());
         columns.extend(extra);
         let data = Vec::with_capacity(rows * columns.len());
         Trajectory { columns, data }
