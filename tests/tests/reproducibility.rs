@@ -59,3 +59,30 @@ fn results_do_not_depend_on_the_thread_count() {
         }
     }
 }
+
+/// The capture profile at full length (both payload events inside the runs): byte-identical
+/// on one and two threads, and on a rerun.
+#[test]
+fn capture_profile_results_repeat_exactly() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scenarios = workspace_root().join("scenarios");
+    let mut outputs = Vec::new();
+    for (i, threads) in [1, 2, 2].into_iter().enumerate() {
+        let out = dir.path().join(format!("run{i}"));
+        reproduce(&scenarios, &["capture"], &out, threads, None)
+            .unwrap_or_else(|e| panic!("{threads} threads: {e}"));
+        outputs.push(files(&out));
+    }
+    assert!(
+        outputs[0].len() >= 4 * 2 + 6 + 2,
+        "{} files",
+        outputs[0].len()
+    );
+    for other in &outputs[1..] {
+        assert_eq!(outputs[0].len(), other.len());
+        for (a, b) in outputs[0].iter().zip(other) {
+            assert_eq!(a.0, b.0);
+            assert!(a.1 == b.1, "{} differs between runs", a.0);
+        }
+    }
+}

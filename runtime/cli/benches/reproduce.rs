@@ -1,5 +1,7 @@
-//! `flexarm reproduce` end to end: both profiles' fourteen 10 s runs on two threads, with the
-//! figures, summary.json and report.md written to a temporary directory (target < 10 s).
+//! `flexarm reproduce` end to end on two threads, with the figures, summary.json and report.md
+//! written to a temporary directory: the paper and improved profiles' fourteen 10 s runs
+//! (target < 10 s), and all three profiles, so the capture profile's share shows (target: it
+//! adds at most 30 %).
 
 use std::path::Path;
 
@@ -7,13 +9,22 @@ fn main() {
     divan::main();
 }
 
-#[divan::bench(sample_count = 3)]
-fn reproduce_both_profiles(b: divan::Bencher) {
+fn reproduce(profiles: &'static [&'static str]) -> impl FnMut() -> usize {
     let scenarios = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios");
     let out = tempfile::tempdir().expect("temp dir");
-    b.bench(|| {
-        flexarm_cli::reproduce::reproduce(&scenarios, &["paper", "improved"], out.path(), 2, None)
+    move || {
+        flexarm_cli::reproduce::reproduce(&scenarios, profiles, out.path(), 2, None)
             .expect("runs")
             .len()
-    });
+    }
+}
+
+#[divan::bench(sample_count = 10)]
+fn reproduce_paper_and_improved(b: divan::Bencher) {
+    b.bench_local(reproduce(&["paper", "improved"]));
+}
+
+#[divan::bench(sample_count = 10)]
+fn reproduce_with_capture(b: divan::Bencher) {
+    b.bench_local(reproduce(&["paper", "improved", "capture"]));
 }

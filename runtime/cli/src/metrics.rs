@@ -1,7 +1,8 @@
 //! The figures of one closed-loop run that the paper's claims are judged by, read from the
-//! typed trajectory (any joint count; the paper's model has two).
+//! typed trajectory (any joint count; the paper's model has two), and the figures of each
+//! payload event of a run (the capture profile).
 
-use flexarm::sim::output::Trajectory;
+use flexarm::sim::output::{Summary, Trajectory};
 use serde::Serialize;
 
 /// Tolerance of "settled": |e| ≤ 0.01 rad (tracking).
@@ -30,6 +31,9 @@ pub struct RunMetrics {
     pub rms_tau: Vec<f64>,
     /// Wall-clock time of the run (s).
     pub wall_s: f64,
+    /// Per payload event, what followed it (runs with `[[events]]` only).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub events: Vec<EventMetrics>,
     /// RMS of the network's error f − f̂ (all joints) before and after 2.5 s (N·m), for the
     /// report's claim 4; not part of summary.json.
     #[serde(skip)]
@@ -44,6 +48,101 @@ impl RunMetrics {
             .map(|t| t.unwrap_or(f64::INFINITY))
             .fold(0.0, f64::max)
     }
+}
+
+/// What followed one payload event, up to the next event or the end of the run ("the window").
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct EventMetrics {
+    /// Event time (s).
+    pub t: f64,
+    /// `capture`, `release` or `set-payload`.
+    pub kind: String,
+    /// True payload after the event (kg).
+    pub payload: f64,
+    /// First change detection in the window minus the event time (None: none, or no test).
+    pub detect_delay_s: Option<f64>,
+    /// Time after the event from which |m̂ − m| ≤ 2 % of m to the window's end (None: never;
+    /// for m = 0, 2 % of the mass before).
+    pub reidentify_s: Option<f64>,
+    /// Time after the event from which every |eᵢ| ≤ 0.01 rad to the window's end (None: never).
+    pub recover_s: Option<f64>,
+    /// Largest |eᵢ| in the window (rad).
+    pub peak_error_after_event: f64,
+    /// Largest |τᵢ| in the window (N·m).
+    pub peak_tau_after_event: f64,
+    /// Largest change of the system momentum's components across the event (None on a fixed
+    /// base or for a set-payload).
+    pub momentum_error: Option<f64>,
+    /// Kinetic energy the event dissipated (J).
+    pub energy_loss: f64,
+}
+
+/// The figures of every payload event of a run, from its trajectory (rows at the output rate)
+/// and summary (events and detection times, exact).
+pub fn event_metrics(
+    tr: &Trajectory,
+    summary: &Summary,
+) -> Result<Vec<EventMetrics>, MetricsError> {
+    if summary.events.is_empty() {
+        return Ok(Vec::new());
+    }
+    let t = column(tr, "t")?;
+    let m_hat = column(tr, "m_hat")?;
+    let joints = (1..)
+        .take_while(|j| tr.columns().iter().any(|c| *c == format!("e{j}")))
+        .count();
+    let e: Vec<Vec<f64>> = (1..=joints)
+        .map(|j| column(tr, &format!("e{j}")))
+        .collect::<Result<_, _>>()?;
+    let tau: Vec<Vec<f64>> = (1..=joints)
+        .map(|j| column(tr, &format!("tau{j}")))
+        .collect::<Result<_, _>>()?;
+    let detections = summary
+        .controller_marks
+        .get("change_detections")
+        .map_or(&[][..], Vec::as_slice);
+    let mut out = Vec::new();
+    for (i, ev) in summary.events.iter().enumerate() {
+        let end = summary.events.get(i + 1).map_or(f64::INFINITY, |n| n.t);
+        let window: Vec<usize> = (0..t.len())
+            .filter(|&k| t[k] >= ev.t && t[k] < end)
+            .collect();
+        let since = |ok: &dyn Fn(usize) -> bool| -> Option<f64> {
+            let mut from = None;
+            for &k in &window {
+                if ok(k) {
+                    from.get_or_insert(t[k] - ev.t);
+                } else {
+                    from = None;
+                }
+            }
+            from
+        };
+        let m = ev.payload_after;
+        let tolerance = MASS_TOLERANCE * if m > 0.0 { m } else { ev.payload_before };
+        let peak = |c: &[Vec<f64>]| {
+            window
+                .iter()
+                .flat_map(|&k| c.iter().map(move |cj| cj[k].abs()))
+                .fold(0.0, f64::max)
+        };
+        out.push(EventMetrics {
+            t: ev.t,
+            kind: ev.kind.to_string(),
+            payload: m,
+            detect_delay_s: detections
+                .iter()
+                .find(|&&d| d >= ev.t && d < end)
+                .map(|d| d - ev.t),
+            reidentify_s: since(&|k| (m_hat[k] - m).abs() <= tolerance),
+            recover_s: since(&|k| e.iter().all(|ej| ej[k].abs() <= TRACK_TOLERANCE)),
+            peak_error_after_event: peak(&e),
+            peak_tau_after_event: peak(&tau),
+            momentum_error: ev.momentum_error,
+            energy_loss: ev.kinetic_energy_before - ev.kinetic_energy_after,
+        });
+    }
+    Ok(out)
 }
 
 /// Why a trajectory has no metrics.
@@ -63,7 +162,8 @@ fn column(tr: &Trajectory, name: &str) -> Result<Vec<f64>, MetricsError> {
         .ok_or_else(|| MetricsError::MissingColumn(name.into()))
 }
 
-/// The metrics of a closed-loop trajectory with true payload `m`.
+/// The metrics of a closed-loop trajectory with true payload `m` (the `payload` column instead
+/// where there is one; the overshoot is against `m`).
 pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, MetricsError> {
     let t = column(tr, "t")?;
     if t.is_empty() {
@@ -83,6 +183,10 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
     let f = per_joint("f")?;
     let f_hat = per_joint("f_hat")?;
     let m_hat = column(tr, "m_hat")?;
+    // The true payload per row where the trajectory has it (it changes at payload events).
+    let truth = tr
+        .column("payload")
+        .map_or_else(|| vec![m; t.len()], Iterator::collect);
     let modes: Vec<Vec<f64>> = (1..=joints)
         .filter_map(|l| tr.column(&format!("q{l}1")).map(Iterator::collect))
         .collect();
@@ -122,7 +226,7 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
         (v.iter().sum::<f64>() / v.len().max(1) as f64).sqrt()
     };
     Ok(RunMetrics {
-        mass_settle_s: settle(&|i| (m_hat[i] - m).abs() <= MASS_TOLERANCE * m),
+        mass_settle_s: settle(&|i| (m_hat[i] - truth[i]).abs() <= MASS_TOLERANCE * truth[i]),
         mass_overshoot: ((max_m - m) / m).max(0.0),
         track_settle_s: e
             .iter()
@@ -134,6 +238,7 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
         rms_mode1_after_2s: modes.iter().map(|q| rms(q, 2.0)).collect(),
         rms_tau: tau.iter().map(|tj| rms(tj, 0.0)).collect(),
         wall_s,
+        events: Vec::new(),
         network_error_rms: [net(true), net(false)],
     })
 }

@@ -18,6 +18,16 @@ const COLOURS: [RGBColor; 4] = [
     RGBColor(44, 160, 44),
     RGBColor(80, 80, 80),
 ];
+/// Run colours of a profile with payload events (up to five runs; further runs repeat them).
+const RUN_COLOURS: [RGBColor; 5] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+];
+/// Seconds shown before and after an event in the figures around it.
+const EVENT_WINDOW: (f64, f64) = (0.5, 2.5);
 
 /// Columns of one trajectory, by name, as the figures read them.
 pub struct Columns {
@@ -63,11 +73,12 @@ struct Line<'a> {
     dashed: bool,
 }
 
-/// A panel: title, y-axis label and lines.
+/// A panel: title, y-axis label, lines, and the time window shown (None: the whole run).
 struct Panel<'a> {
     title: String,
     y_label: &'static str,
     lines: Vec<Line<'a>>,
+    window: Option<(f64, f64)>,
 }
 
 fn register_font() {
@@ -89,16 +100,29 @@ where
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(caption, ("sans-serif", 22)).map_err(err)?;
-    let areas = root.split_evenly((panels.len(), 1));
+    // One column, or two from four panels on (rows of a figure around events: one per event).
+    let columns = if panels.len() >= 4 { 2 } else { 1 };
+    let areas = root.split_evenly((panels.len().div_ceil(columns), columns));
     for (area, panel) in areas.iter().zip(panels) {
+        let t_end = panel
+            .lines
+            .iter()
+            .map(|l| l.t.last().copied().unwrap_or(0.0))
+            .fold(0.0, f64::max);
+        let (t0, t1) = panel.window.unwrap_or((0.0, t_end));
+        let shown = |l: &Line| -> Vec<(f64, f64)> {
+            l.t.iter()
+                .copied()
+                .zip(l.y.iter().copied())
+                .filter(|&(t, y)| y.is_finite() && t >= t0 && t <= t1)
+                .collect()
+        };
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut t_end: f64 = 0.0;
         for l in &panel.lines {
-            for &y in l.y.iter().filter(|y| y.is_finite()) {
+            for (_, y) in shown(l) {
                 lo = lo.min(y);
                 hi = hi.max(y);
             }
-            t_end = t_end.max(l.t.last().copied().unwrap_or(0.0));
         }
         if !lo.is_finite() {
             (lo, hi) = (-1.0, 1.0);
@@ -109,7 +133,7 @@ where
             .margin(8)
             .x_label_area_size(38)
             .y_label_area_size(70)
-            .build_cartesian_2d(0.0..t_end.max(1e-9), (lo - pad)..(hi + pad))
+            .build_cartesian_2d(t0..t1.max(t0 + 1e-9), (lo - pad)..(hi + pad))
             .map_err(err)?;
         chart
             .configure_mesh()
@@ -120,12 +144,7 @@ where
             .map_err(err)?;
         for l in &panel.lines {
             let colour = l.colour;
-            let points: Vec<(f64, f64)> =
-                l.t.iter()
-                    .copied()
-                    .zip(l.y.iter().copied())
-                    .filter(|p| p.1.is_finite())
-                    .collect();
+            let points = shown(l);
             let style = ShapeStyle::from(&colour).stroke_width(2);
             let series = if l.dashed {
                 chart
@@ -183,16 +202,21 @@ fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), P
 }
 
 /// Draws every figure of one profile into `dir` from its runs' trajectories (run name →
-/// trajectory) and true payloads.
+/// trajectory) and true payloads; a profile with payload events (`events`: their times) gets
+/// the figures around them instead of the paper's.
 pub fn profile_figures(
     dir: &Path,
     profile: &str,
     runs: &BTreeMap<String, (Columns, f64)>,
+    events: Option<&[f64]>,
 ) -> Result<Vec<String>, PlotError> {
     std::fs::create_dir_all(dir).map_err(|e| PlotError {
         path: dir.display().to_string(),
         message: e.to_string(),
     })?;
+    if let Some(events) = events {
+        return event_figures(dir, profile, runs, events);
+    }
     let mut written = Vec::new();
     let run = |name: &str| runs.get(name);
     // Fig. 3: payload estimate.
@@ -232,6 +256,7 @@ pub fn profile_figures(
                 title: "W-ANN".into(),
                 y_label: "mass (kg)",
                 lines,
+                window: None,
             }],
         )?;
         written.push("payload-estimate".into());
@@ -258,6 +283,7 @@ pub fn profile_figures(
                         dashed: false,
                     },
                 ],
+                window: None,
             })
             .collect();
         save(
@@ -321,6 +347,7 @@ pub fn profile_figures(
                 title: format!("joint {j}"),
                 y_label: "angle (rad)",
                 lines,
+                window: None,
             });
         }
         save(
@@ -347,6 +374,7 @@ pub fn profile_figures(
                 title: format!("link {link}, first mode"),
                 y_label: "modal coordinate (m)",
                 lines,
+                window: None,
             });
         }
         save(
@@ -356,6 +384,98 @@ pub fn profile_figures(
             &panels,
         )?;
         written.push(format!("modes-{tag}"));
+    }
+    Ok(written)
+}
+
+/// The figures of a profile with payload events: the estimate against the truth through the
+/// events, the joint errors and torques around each event, every run overlaid.
+fn event_figures(
+    dir: &Path,
+    profile: &str,
+    runs: &BTreeMap<String, (Columns, f64)>,
+    events: &[f64],
+) -> Result<Vec<String>, PlotError> {
+    let colour = |i: usize| RUN_COLOURS[i % RUN_COLOURS.len()];
+    let (first, _) = runs.values().next().expect("a profile has runs");
+    let mut lines: Vec<Line> = runs
+        .iter()
+        .enumerate()
+        .map(|(i, (name, (tr, _)))| Line {
+            label: format!("m̂, {name}"),
+            t: tr.get("t"),
+            y: tr.get("m_hat"),
+            colour: colour(i),
+            dashed: false,
+        })
+        .collect();
+    lines.push(Line {
+        label: "true payload".into(),
+        t: first.get("t"),
+        y: first.get("payload"),
+        colour: BLACK,
+        dashed: true,
+    });
+    save(
+        dir,
+        "payload-estimate",
+        &format!("{profile}: payload estimate through the events"),
+        &[Panel {
+            title: "estimate and truth".into(),
+            y_label: "mass (kg)",
+            lines,
+            window: None,
+        }],
+    )?;
+    let mut written = vec!["payload-estimate".to_string()];
+    let joints = (1..)
+        .take_while(|j| !first.get(&format!("e{j}")).is_empty())
+        .count();
+    for (name, prefix, y_label, what) in [
+        ("tracking-error", "e", "error (rad)", "joint tracking error"),
+        ("torques", "tau", "torque (N·m)", "joint torques"),
+    ] {
+        let mut panels = Vec::new();
+        // Around each event; the whole run when a shortened run holds none.
+        let windows: Vec<Option<(f64, f64)>> = if events.is_empty() {
+            vec![None]
+        } else {
+            events
+                .iter()
+                .map(|&te| Some(((te - EVENT_WINDOW.0).max(0.0), te + EVENT_WINDOW.1)))
+                .collect()
+        };
+        for window in windows {
+            for j in 1..=joints {
+                let lines = runs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, (run, (tr, _)))| Line {
+                        label: format!("{prefix}{j}, {run}"),
+                        t: tr.get("t"),
+                        y: tr.get(&format!("{prefix}{j}")),
+                        colour: colour(i),
+                        dashed: false,
+                    })
+                    .collect();
+                panels.push(Panel {
+                    title: match window {
+                        Some((t0, _)) => format!("joint {j}, event at {} s", t0 + EVENT_WINDOW.0),
+                        None => format!("joint {j}"),
+                    },
+                    y_label,
+                    lines,
+                    window,
+                });
+            }
+        }
+        save(
+            dir,
+            name,
+            &format!("{profile}: {what} around the payload events"),
+            &panels,
+        )?;
+        written.push(name.to_string());
     }
     Ok(written)
 }

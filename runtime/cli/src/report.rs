@@ -23,11 +23,19 @@ fn fmt_opt(v: Option<f64>) -> String {
 type Verdict<'a> = dyn Fn(&str) -> (String, bool) + 'a;
 
 /// The claims of docs/model.md §4, each with the runs' figures side by side.
-pub fn report(all: &BTreeMap<String, Profile>, figures: &BTreeMap<String, Vec<String>>) -> String {
+pub fn report(
+    all: &BTreeMap<String, Profile>,
+    figures: &BTreeMap<String, Vec<String>>,
+    event_profiles: &BTreeMap<String, Vec<f64>>,
+) -> String {
     let mut r = String::from("# flexarm reproduction of Shen et al.\n\n");
     r.push_str("Each claim of docs/model.md §4 with the figures of each profile. Settled: |e| ≤ 0.01 rad, |m̂ − m| ≤ 2 % of m, from then to the end.\n\n");
     let get = |p: &str, run: &str| all.get(p).and_then(|x| x.get(run));
-    let profiles: Vec<&String> = all.keys().collect();
+    // Profiles with payload events are judged in their own section, not by the paper's claims.
+    let profiles: Vec<&String> = all
+        .keys()
+        .filter(|p| !event_profiles.contains_key(*p))
+        .collect();
     let claims: [(&str, &Verdict); 5] = [
         ("1. The mass estimate reaches 6 kg (from 1 kg) in under 0.5 s with small overshoot (W-ANN, ΔM = 5).", &|p| match get(p, "w-ann-dm5") {
             Some(m) => (format!("settles {}, overshoot {:.1} %", fmt_opt(m.mass_settle_s), 100.0 * m.mass_overshoot), m.mass_settle_s.is_some_and(|t| t < 0.5)),
@@ -109,6 +117,9 @@ pub fn report(all: &BTreeMap<String, Profile>, figures: &BTreeMap<String, Vec<St
     if let Some(improved) = all.get("improved") {
         r.push_str(&limits(improved));
     }
+    for (name, p) in all.iter().filter(|(p, _)| event_profiles.contains_key(*p)) {
+        r.push_str(&varying_load(name, p));
+    }
     for (profile, names) in figures {
         let _ = writeln!(r, "\n## Figures: {profile}\n");
         for n in names {
@@ -165,4 +176,91 @@ fn fmt_t(t: f64) -> String {
     } else {
         "never".into()
     }
+}
+
+fn fmt_s(v: Option<f64>, never: &str) -> String {
+    v.map_or(never.into(), |x| format!("{x:.3} s"))
+}
+
+/// Re-identification within this long after each event is the capture profile's target.
+const REIDENTIFY_TARGET_S: f64 = 0.5;
+/// Tracking recovered within this long after each event is the capture profile's target.
+const RECOVER_TARGET_S: f64 = 2.0;
+
+/// The section of a profile with payload events: what followed each event in each run, and
+/// whether W-ANN with change detection (`w-ann`) meets the targets, by its own figures.
+fn varying_load(name: &str, p: &Profile) -> String {
+    let mut r = format!(
+        "\n## Varying load: {name}\n\nEach payload event and what followed it, up to the next event or the end (rows at the output rate; detection times exact). Re-identified: |m̂ − m| ≤ 2 % of m from then to the window's end; recovered: every |eᵢ| ≤ 0.01 rad likewise. A recovery of 0 s means the error never left the band. The controller is not told of the events.\n\n| run | event | detection delay | re-identified | recovered | peak abs e (rad) | peak abs τ (N·m) | momentum error | energy dissipated (J) |\n|---|---|---|---|---|---|---|---|---|\n"
+    );
+    for (run, m) in p {
+        for e in &m.events {
+            let _ = writeln!(
+                r,
+                "| {run} | {} at {} s → {} kg | {} | {} | {} | {:.4} | {:.1} | {} | {:.3e} |",
+                e.kind,
+                e.t,
+                e.payload,
+                fmt_s(e.detect_delay_s, "none"),
+                fmt_s(e.reidentify_s, "never"),
+                fmt_s(e.recover_s, "never"),
+                e.peak_error_after_event,
+                e.peak_tau_after_event,
+                e.momentum_error.map_or("—".into(), |x| format!("{x:.1e}")),
+                e.energy_loss
+            );
+        }
+    }
+    if let Some(w) = p.get("w-ann") {
+        let reid = w
+            .events
+            .iter()
+            .all(|e| e.reidentify_s.is_some_and(|t| t <= REIDENTIFY_TARGET_S));
+        let rec = w
+            .events
+            .iter()
+            .all(|e| e.recover_s.is_some_and(|t| t <= RECOVER_TARGET_S));
+        let detected = w.events.iter().all(|e| e.detect_delay_s.is_some());
+        let worst = |f: &dyn Fn(&crate::metrics::EventMetrics) -> Option<f64>| {
+            w.events
+                .iter()
+                .map(|e| f(e).unwrap_or(f64::INFINITY))
+                .fold(0.0, f64::max)
+        };
+        let _ = writeln!(
+            r,
+            "\n- W-ANN with change detection re-identifies the payload within {REIDENTIFY_TARGET_S} s of each event: **{}** (slowest {}), {}.",
+            if reid { "met" } else { "not met" },
+            fmt_t(worst(&|e| e.reidentify_s)),
+            if detected {
+                format!("by the change test, which fired {} after the events at the latest", fmt_t(worst(&|e| e.detect_delay_s)))
+            } else {
+                "but the change test missed an event".into()
+            }
+        );
+        let _ = writeln!(
+            r,
+            "- It recovers tracking (|e| ≤ 0.01 rad) within {RECOVER_TARGET_S} s of each event: **{}** (slowest {}).",
+            if rec { "met" } else { "not met" },
+            fmt_t(worst(&|e| e.recover_s)),
+        );
+        if let Some(plain) = p.get("w-ann-no-detection") {
+            let slowest = plain
+                .events
+                .iter()
+                .map(|e| e.reidentify_s.unwrap_or(f64::INFINITY))
+                .fold(0.0, f64::max);
+            let _ = writeln!(
+                r,
+                "- The same estimator without the change test (plain WRLSM): slowest re-identification {}; {}.",
+                fmt_t(slowest),
+                if slowest > REIDENTIFY_TARGET_S {
+                    "the change test is what meets the target"
+                } else {
+                    "the target is met without the change test too, so it is not what meets it"
+                }
+            );
+        }
+    }
+    r
 }

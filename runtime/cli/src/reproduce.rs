@@ -1,7 +1,7 @@
 //! `flexarm reproduce`: every run of every profile under `scenarios/` (paper, improved), in
 //! parallel, with per-run outputs, the metrics of the paper's claims and a report.
 
-use crate::metrics::{metrics, RunMetrics};
+use crate::metrics::{event_metrics, metrics, RunMetrics};
 use crate::plots::{profile_figures, Columns};
 use crate::report::report;
 use flexarm::input::{number, InputError};
@@ -69,6 +69,8 @@ struct Job {
     payload: f64,
     model: &'static dyn flexarm::catalog::AnyModel,
     config: RunConfig,
+    /// Times of the payload events inside the run; None when the scenario has none.
+    events: Option<Vec<f64>>,
 }
 
 /// Reads, checks and (with `shorten`) caps one profile run.
@@ -82,6 +84,7 @@ fn job(profile: &str, run: String, path: &Path, shorten: Option<f64>) -> Result<
     }
     let model = flexarm_registry::find(&sc.model)
         .ok_or_else(|| sc.error("model", flexarm_registry::unknown(&sc.model)))?;
+    let has_events = !sc.run.events.is_empty();
     if let Some(d) = shorten {
         let samples = ((d.min(sc.run.duration)) * sc.run.control_rate).round() as usize;
         if samples == 0 {
@@ -94,10 +97,16 @@ fn job(profile: &str, run: String, path: &Path, shorten: Option<f64>) -> Result<
                 ),
             ));
         }
-        sc.run.duration = samples as f64 / sc.run.control_rate;
-        sc.run.samples = samples;
+        sc.run.shorten(samples);
     }
     let config = sc.run_config(&model.shape(), model.coordinates())?;
+    let events = has_events.then(|| {
+        config
+            .events
+            .iter()
+            .map(|e| e.sample as f64 / config.control_rate)
+            .collect()
+    });
     Ok(Job {
         profile: profile.to_string(),
         run,
@@ -105,6 +114,7 @@ fn job(profile: &str, run: String, path: &Path, shorten: Option<f64>) -> Result<
         payload: sc.run.payload,
         model,
         config,
+        events,
     })
 }
 
@@ -119,12 +129,12 @@ fn execute(job: &Job, out: &Path) -> Done {
     };
     let o = job.model.run(&job.config, &mut |_, _| {}).map_err(failed)?;
     write_outputs(&out.join(&job.profile).join(&job.run), &o).map_err(ReproduceError::Output)?;
-    let m = metrics(&o.trajectory, job.payload, o.summary.wall_s).map_err(|source| {
-        ReproduceError::Metrics {
-            file: job.file.clone(),
-            source,
-        }
-    })?;
+    let metrics_failed = |source| ReproduceError::Metrics {
+        file: job.file.clone(),
+        source,
+    };
+    let mut m = metrics(&o.trajectory, job.payload, o.summary.wall_s).map_err(metrics_failed)?;
+    m.events = event_metrics(&o.trajectory, &o.summary).map_err(metrics_failed)?;
     Ok((m, Columns::from(&o.trajectory)))
 }
 
@@ -191,10 +201,37 @@ pub fn reproduce(
             .or_default()
             .insert(job.run.clone(), (columns, job.payload));
     }
-    let mut figures: BTreeMap<String, Vec<String>> = BTreeMap::new();
-    for (profile, runs) in &trajectories {
+    // Profiles with payload events (the capture profile): their own figures and report section.
+    let mut event_times: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for job in &jobs {
+        if let Some(times) = &job.events {
+            event_times
+                .entry(job.profile.clone())
+                .or_insert_with(|| times.clone());
+        }
+    }
+    // Each profile's figures on a worker of their own (they share nothing), `threads` at a time.
+    let draw = |(profile, runs): (&String, &BTreeMap<String, (Columns, f64)>)| {
         let dir = out.join(profile).join("plots");
-        figures.insert(profile.clone(), profile_figures(&dir, profile, runs)?);
+        let events = event_times.get(profile).map(Vec::as_slice);
+        (
+            profile.clone(),
+            profile_figures(&dir, profile, runs, events),
+        )
+    };
+    let profiles: Vec<_> = trajectories.iter().collect();
+    let mut figures: BTreeMap<String, Vec<String>> = BTreeMap::new();
+    for batch in profiles.chunks(threads.max(1)) {
+        let drawn: Vec<_> = std::thread::scope(|s| {
+            let handles: Vec<_> = batch.iter().map(|&p| s.spawn(move || draw(p))).collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().expect("figure workers do not panic"))
+                .collect()
+        });
+        for (profile, names) in drawn {
+            figures.insert(profile, names?);
+        }
     }
     let json = serde_json::to_string_pretty(&all).map_err(|e| {
         ReproduceError::Output(SimError::Output {
@@ -203,7 +240,10 @@ pub fn reproduce(
         })
     })?;
     write_atomic(&out.join("summary.json"), json.as_bytes()).map_err(ReproduceError::Output)?;
-    write_atomic(&out.join("report.md"), report(&all, &figures).as_bytes())
-        .map_err(ReproduceError::Output)?;
+    write_atomic(
+        &out.join("report.md"),
+        report(&all, &figures, &event_times).as_bytes(),
+    )
+    .map_err(ReproduceError::Output)?;
     Ok(all)
 }

@@ -13,6 +13,7 @@ const RUNS: [&str; 7] = [
     "w-ann-dm0.5",
     "w-ann-dm5",
 ];
+const CAPTURE_RUNS: [&str; 4] = ["ann", "computed-torque", "w-ann", "w-ann-no-detection"];
 const KEYS: [&str; 9] = [
     "mass_settle_s",
     "mass_overshoot",
@@ -64,6 +65,7 @@ fn writes_every_file_and_repeats_exactly() {
     for (profile, run) in ["paper", "improved"]
         .into_iter()
         .flat_map(|p| RUNS.map(|r| (p, r)))
+        .chain(CAPTURE_RUNS.map(|r| ("capture", r)))
     {
         let m = &json[profile][run];
         for key in KEYS {
@@ -93,18 +95,22 @@ fn writes_every_file_and_repeats_exactly() {
         without_wall(&summary),
         without_wall(&std::fs::read_to_string(b.join("summary.json")).expect("b"))
     );
-    for fig in [
+    for (profile, fig) in [
         "payload-estimate",
         "network-estimate",
         "tracking-dm0.5",
         "tracking-dm5",
         "modes-dm5",
         "modes-lqr-off-dm5",
-    ] {
+    ]
+    .map(|f| ("paper", f))
+    .into_iter()
+    .chain(["payload-estimate", "tracking-error", "torques"].map(|f| ("capture", f)))
+    {
         for ext in ["svg", "png"] {
             let (x, y) = (
-                a.join(format!("paper/plots/{fig}.{ext}")),
-                b.join(format!("paper/plots/{fig}.{ext}")),
+                a.join(format!("{profile}/plots/{fig}.{ext}")),
+                b.join(format!("{profile}/plots/{fig}.{ext}")),
             );
             let (x, y) = (
                 std::fs::read(&x).expect("figure"),
@@ -121,6 +127,61 @@ fn writes_every_file_and_repeats_exactly() {
     );
     assert!(
         report.contains("| claim |") && report.matches("reproduced").count() >= 5,
+        "{report}"
+    );
+    // The capture profile has its own section, not a column of the paper's claims.
+    assert!(report.contains("## Varying load: capture"), "{report}");
+    let claims = report
+        .lines()
+        .find(|l| l.starts_with("| claim |"))
+        .expect("claims table");
+    assert!(!claims.contains("capture"), "{claims}");
+}
+
+/// The capture profile at full length: both events in every run's metrics and the report's
+/// verdict lines, from the real binary.
+#[test]
+fn the_capture_profile_reports_both_events() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let scenarios = dir.path().join("scenarios");
+    let capture = scenarios.join("capture");
+    std::fs::create_dir_all(&capture).expect("mkdir");
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/capture");
+    for run in CAPTURE_RUNS {
+        let name = format!("{run}.toml");
+        std::fs::copy(shipped.join(&name), capture.join(&name)).expect("copy");
+    }
+    let out = dir.path().join("out");
+    let o = Command::new(env!("CARGO_BIN_EXE_flexarm"))
+        .args(["reproduce", "--scenarios"])
+        .arg(&scenarios)
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("run flexarm");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("json"))
+            .expect("JSON");
+    for run in CAPTURE_RUNS {
+        let events = json["capture"][run]["events"].as_array().expect("events");
+        assert_eq!(events.len(), 2, "{run}");
+        for key in [
+            "detect_delay_s",
+            "reidentify_s",
+            "recover_s",
+            "peak_error_after_event",
+            "peak_tau_after_event",
+            "momentum_error",
+            "energy_loss",
+        ] {
+            assert!(events[0].get(key).is_some(), "{run} lacks {key}");
+        }
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
+    assert!(
+        report.contains("within 0.5 s of each event: **met**")
+            && report.contains("within 2 s of each event: **met**"),
         "{report}"
     );
 }
