@@ -526,3 +526,41 @@ phase = [0.0]
         .fold(0.0, |m, v| f64::max(m, v.abs()));
     assert!(tau_fast > 0.0, "the LQR acts");
 }
+
+/// chain3-w-ann with a 2 kg target captured at 4 s and everything released at 8 s (the arm then
+/// carries nothing), the estimator on momentum changes over 0.05 s with the CUSUM test. The
+/// model is wrong by the event's mass until the window refills: with a 0.1 s window the 4 kg
+/// over-estimate after the release made joint 3 (high-frequency inertia ~7e-4 kg·m²) unstable
+/// at 2 kHz within that 0.1 s (torques of 7 kN·m); 0.05 s keeps it (measured: max |τ| 47 N·m).
+#[test]
+fn chain3_captures_and_releases_with_its_own_setting() {
+    use flexarm_cli::metrics::event_metrics;
+    let path = workspace_root().join("scenarios/examples/chain3-w-ann.toml");
+    let text = std::fs::read_to_string(&path).expect("chain3-w-ann.toml");
+    let events = "[[events]]\nt = 4.0\nkind = \"capture\"\nmass = 2.0\nvelocity = [0.0, 0.1]\n\n\
+                  [[events]]\nt = 8.0\nkind = \"release\"\n\n[controller]";
+    let estimator = "kind = \"momentum-change\"\nwindow = 0.05\n\
+                     detection = { drift = 0.1, threshold = 0.005 }";
+    let (from, to) = (
+        "[controller.estimator]\nkind = \"momentum\"",
+        "[controller.estimator]\n",
+    );
+    assert!(text.contains(from), "chain3-w-ann's estimator");
+    let edited =
+        text.replacen("[controller]", events, 1)
+            .replacen(from, &format!("{to}{estimator}"), 1);
+    let sc = Scenario::from_str(&edited, "chain3-capture.toml").unwrap_or_else(|e| panic!("{e}"));
+    let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let m = event_metrics(&o.trajectory, &o.summary).expect("metrics");
+    assert_eq!(m.len(), 2);
+    for e in &m {
+        assert!(e.momentum_error.expect("free-floating") < 1e-9, "{e:?}");
+        assert!(e.detect_delay_s.expect("detected") < 0.05, "{e:?}");
+        assert!(e.reidentify_s.expect("re-identified") <= 0.5, "{e:?}");
+        assert!(e.recover_s.expect("recovered") <= 2.0, "{e:?}");
+    }
+    // After the release the arm carries nothing and the estimate follows.
+    assert_eq!(m[1].payload, 0.0);
+    below("max |τ|", &o.summary.max_abs_tau, &[100.0; 3]);
+    assert!(o.summary.max_momentum_drift.expect("free-floating") < 1e-6);
+}
