@@ -250,10 +250,14 @@ fn varying_load(name: &str, p: &Profile) -> String {
                 .iter()
                 .map(|e| e.reidentify_s.unwrap_or(f64::INFINITY))
                 .fold(0.0, f64::max);
+            let slowest_text = if slowest.is_finite() {
+                format!("re-identifies within {slowest:.2} s at the slowest")
+            } else {
+                "does not re-identify after every event".into()
+            };
             let _ = writeln!(
                 r,
-                "- The same estimator without the change test (plain WRLSM): slowest re-identification {}; {}.",
-                fmt_t(slowest),
+                "- The same estimator without the change test (plain WRLSM) {slowest_text}: {}.",
                 if slowest > REIDENTIFY_TARGET_S {
                     "the change test is what meets the target"
                 } else {
