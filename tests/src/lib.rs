@@ -62,6 +62,30 @@ pub fn model_file(name: &str) -> Model {
     Model::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The j-th root (j ≥ 1) of `cos x · cosh x = −1` (a clamped-free beam's βl), written
+/// `cos x + 1/cosh x = 0` so it stays O(1); it lies in ((j−1)π, jπ), where the function changes
+/// sign. Bisection to the last bit, independent of the generator's own root finder.
+pub fn cantilever_root(j: usize) -> f64 {
+    let f = |x: f64| x.cos() + 1.0 / x.cosh();
+    let (mut a, mut b) = (
+        (j - 1) as f64 * std::f64::consts::PI,
+        j as f64 * std::f64::consts::PI,
+    );
+    let fa = f(a);
+    assert!(fa * f(b) < 0.0, "no sign change for root {j}");
+    loop {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            return m;
+        }
+        if (f(m) > 0.0) == (fa > 0.0) {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+}
+
 /// A seeded generator, so failures reproduce.
 pub fn rng(seed: u64) -> ChaCha8Rng {
     rand::SeedableRng::seed_from_u64(seed)

@@ -30,7 +30,9 @@
 use approx::{abs_diff_eq, relative_eq};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary, Model};
-use flexarm_tests::{for_every_model, mass_matrix, model_file, random_state, rng, ModelCheck};
+use flexarm_tests::{
+    cantilever_root, for_every_model, mass_matrix, model_file, random_state, rng, ModelCheck,
+};
 use std::f64::consts::PI;
 
 /// Payload masses at which the energies are compared (kg).
@@ -118,27 +120,6 @@ fn composite_rule(l: f64) -> Vec<(f64, f64)> {
 
 // ---------------------------------------------------------------------------------------
 // Mode shapes.
-
-/// The j-th root (j ≥ 1) of `cos x · cosh x = −1`, written `cos x + 1/cosh x = 0` so it
-/// stays O(1); it lies in ((j−1)π, jπ), where the function changes sign. Bisection to the
-/// last bit.
-fn cantilever_root(j: usize) -> f64 {
-    let f = |x: f64| x.cos() + 1.0 / x.cosh();
-    let (mut a, mut b) = ((j - 1) as f64 * PI, j as f64 * PI);
-    let fa = f(a);
-    assert!(fa * f(b) < 0.0, "no sign change for root {j}");
-    loop {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            return m;
-        }
-        if (f(m) > 0.0) == (fa > 0.0) {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-}
 
 /// One mode shape φ(x) on [0, l], normalised to ∫φ² = l.
 #[derive(Clone, Copy, Debug)]

@@ -24,8 +24,7 @@
 use flexarm::model::Shape;
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary, Model};
-use flexarm_tests::{for_every_model, model_file, random_state, rng, ModelCheck};
-use std::f64::consts::PI;
+use flexarm_tests::{cantilever_root, for_every_model, model_file, random_state, rng, ModelCheck};
 
 /// Random states per model and check.
 const STATES: usize = 50;
@@ -125,26 +124,6 @@ fn jacobian_is_the_derivative_of_the_position() {
 
 // ---------------------------------------------------------------------------------------
 // The geometry, from the model file.
-
-/// The j-th root (j ≥ 1) of `cos x · cosh x = −1`, as `cos x + 1/cosh x = 0` (O(1) values),
-/// in ((j−1)π, jπ) where the function changes sign; bisection to the last bit.
-fn cantilever_root(j: usize) -> f64 {
-    let f = |x: f64| x.cos() + 1.0 / x.cosh();
-    let (mut a, mut b) = ((j - 1) as f64 * PI, j as f64 * PI);
-    let fa = f(a);
-    assert!(fa * f(b) < 0.0, "no sign change for root {j}");
-    loop {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            return m;
-        }
-        if (f(m) > 0.0) == (fa > 0.0) {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-}
 
 /// φj(l) of a clamped-free beam normalised to ∫φ² = l:
 /// φ(x) = cosh βx − cos βx − σ(sinh βx − sin βx), σ = (cosh βl + cos βl)/(sinh βl + sin βl),
