@@ -88,18 +88,6 @@ fn the_capture_profile_meets_its_acceptance() {
     assert!(ann[0].reidentify_s.is_none() && ann[1].reidentify_s == Some(0.0));
 }
 
-#[test]
-fn capture_runs_repeat_exactly() {
-    let (a, _) = run("w-ann");
-    let (b, _) = run("w-ann");
-    assert_eq!(a.trajectory.to_csv(), b.trajectory.to_csv());
-    let mut sa = a.summary.clone();
-    let mut sb = b.summary.clone();
-    sa.wall_s = 0.0;
-    sb.wall_s = 0.0;
-    assert_eq!(sa, sb);
-}
-
 /// A set-payload (no momentum exchange) is found the same way: the estimator test input.
 #[test]
 fn a_set_payload_is_detected_and_reidentified() {

@@ -88,15 +88,9 @@ pub fn event_metrics(
     }
     let t = column(tr, "t")?;
     let m_hat = column(tr, "m_hat")?;
-    let joints = (1..)
-        .take_while(|j| tr.columns().iter().any(|c| *c == format!("e{j}")))
-        .count();
-    let e: Vec<Vec<f64>> = (1..=joints)
-        .map(|j| column(tr, &format!("e{j}")))
-        .collect::<Result<_, _>>()?;
-    let tau: Vec<Vec<f64>> = (1..=joints)
-        .map(|j| column(tr, &format!("tau{j}")))
-        .collect::<Result<_, _>>()?;
+    let joints = joint_count(tr);
+    let e = per_joint(tr, "e", joints)?;
+    let tau = per_joint(tr, "tau", joints)?;
     let detections = summary
         .controller_marks
         .get("change_detections")
@@ -162,6 +156,21 @@ fn column(tr: &Trajectory, name: &str) -> Result<Vec<f64>, MetricsError> {
         .ok_or_else(|| MetricsError::MissingColumn(name.into()))
 }
 
+/// Joints of a closed-loop trajectory: how many `e{j}` columns it has (at least one).
+fn joint_count(tr: &Trajectory) -> usize {
+    (1..)
+        .take_while(|j| tr.columns().iter().any(|c| *c == format!("e{j}")))
+        .count()
+        .max(1)
+}
+
+/// Columns `{prefix}1 … {prefix}{joints}`.
+fn per_joint(tr: &Trajectory, prefix: &str, joints: usize) -> Result<Vec<Vec<f64>>, MetricsError> {
+    (1..=joints)
+        .map(|j| column(tr, &format!("{prefix}{j}")))
+        .collect()
+}
+
 /// The metrics of a closed-loop trajectory with true payload `m` (the `payload` column instead
 /// where there is one; the overshoot is against `m`).
 pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, MetricsError> {
@@ -169,19 +178,11 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
     if t.is_empty() {
         return Err(MetricsError::Empty);
     }
-    let joints = (1..)
-        .take_while(|j| tr.columns().iter().any(|c| *c == format!("e{j}")))
-        .count()
-        .max(1);
-    let per_joint = |prefix: &str| -> Result<Vec<Vec<f64>>, MetricsError> {
-        (1..=joints)
-            .map(|j| column(tr, &format!("{prefix}{j}")))
-            .collect()
-    };
-    let e = per_joint("e")?;
-    let tau = per_joint("tau")?;
-    let f = per_joint("f")?;
-    let f_hat = per_joint("f_hat")?;
+    let joints = joint_count(tr);
+    let e = per_joint(tr, "e", joints)?;
+    let tau = per_joint(tr, "tau", joints)?;
+    let f = per_joint(tr, "f", joints)?;
+    let f_hat = per_joint(tr, "f_hat", joints)?;
     let m_hat = column(tr, "m_hat")?;
     // The true payload per row where the trajectory has it (it changes at payload events).
     let truth = tr

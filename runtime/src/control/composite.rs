@@ -219,7 +219,8 @@ impl<
             gain: None,
             ws: JointSpaceWorkspace::default(),
             buffers,
-            detections: Vec::new(),
+            // Room for many detections, so that a detection does not allocate in a step.
+            detections: Vec::with_capacity(64),
             tick: 0,
             last_tau: [0.0; NR],
             theta0,

@@ -5,6 +5,7 @@
 use super::plant::{factor_in_place, PlantError, PlantWorkspace};
 use crate::model::GeneratedModel;
 use crate::numerics::cholesky;
+use nalgebra::{Matrix2, Vector2};
 
 /// The payload point's position r_p and velocity J_p ζ̇ at a state.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -79,22 +80,21 @@ pub fn capture_energy_loss<M: GeneratedModel<N>, const N: usize>(
     let u = [0, 1].map(|a| velocity[a] - point.velocity[a]);
     factor_mass_matrix::<M, N>(ws, zeta, carried)?;
     // B = J_p M⁻¹ J_pᵀ (2 × 2), the arm's inverse inertia seen at the payload point.
-    let mut b = [[0.0; 2]; 2];
+    let mut b = Matrix2::zeros();
     for a in 0..2 {
         let mut x = jp[a];
         cholesky::solve(&ws.m0, &mut x);
-        for (c, row) in b.iter_mut().enumerate() {
-            row[a] = (0..N).map(|j| jp[c][j] * x[j]).sum();
+        for c in 0..2 {
+            b[(c, a)] = (0..N).map(|j| jp[c][j] * x[j]).sum();
         }
     }
-    let (p, q, r) = (
-        1.0 / mass + b[0][0],
-        0.5 * (b[0][1] + b[1][0]),
-        1.0 / mass + b[1][1],
-    );
-    let det = p * r - q * q;
-    let quadratic = (r * u[0] * u[0] - 2.0 * q * u[0] * u[1] + p * u[1] * u[1]) / det;
-    Ok(0.5 * quadratic)
+    let reduced = Matrix2::identity() / mass + b.symmetric_part();
+    let u = Vector2::from(u);
+    let w = reduced
+        .cholesky()
+        .ok_or(PlantError::SingularMassMatrix)?
+        .solve(&u);
+    Ok(0.5 * u.dot(&w))
 }
 
 /// M(m) = M0 + m·Cm at ζ, factored (LDLᵀ) in `ws.m0`.

@@ -91,7 +91,7 @@ impl Summary {
             max_abs_py: momentum,
             max_abs_l0: momentum,
             max_momentum_drift: momentum,
-            events: Vec::new(),
+            events: Vec::with_capacity(config.events.len()),
             energy_initial: energy,
             energy_final: 0.0,
             max_abs_energy_change: 0.0,
@@ -127,14 +127,12 @@ impl Summary {
 
     /// Keeps the largest momenta, momentum drift and energy change over the output rows.
     pub fn record_row(&mut self, energy: f64, momentum: Option<[f64; 3]>) {
-        if let Some(p) = momentum {
+        if let Some(p @ [px, py, l0]) = momentum {
             let p0 = *self.momentum_reference.get_or_insert(p);
             let drift = (0..3)
                 .map(|i| (p[i] - p0[i] - self.exchanged[i]).abs())
                 .fold(0.0, f64::max);
             self.max_momentum_drift = self.max_momentum_drift.map(|d| d.max(drift));
-        }
-        if let Some([px, py, l0]) = momentum {
             for (m, v) in [
                 (&mut self.max_abs_px, px),
                 (&mut self.max_abs_py, py),
