@@ -7,6 +7,8 @@ flexarm::register_models! {
     OneLink => flexarm_model_one_link, "one_link";
     Rigid2 => flexarm_model_rigid2, "rigid2";
     Shen2023 => flexarm_model_shen2023, "shen2023";
+    Shen2023Ei10 => flexarm_model_shen2023_ei10, "shen2023_ei10";
+    Shen2023Ei100 => flexarm_model_shen2023_ei100, "shen2023_ei100";
 }
 
 /// Calls `$mac!(Type, "name")` once for every registered model, in name order.
@@ -19,5 +21,7 @@ macro_rules! for_each_model {
         $mac!($crate::OneLink, "one_link");
         $mac!($crate::Rigid2, "rigid2");
         $mac!($crate::Shen2023, "shen2023");
+        $mac!($crate::Shen2023Ei10, "shen2023_ei10");
+        $mac!($crate::Shen2023Ei100, "shen2023_ei100");
     };
 }
