@@ -12,7 +12,7 @@ use std::path::Path;
 /// The scenario as a run configuration on the paper model.
 fn config(scenario: &Scenario) -> RunConfig {
     scenario
-        .run_config(&Shen2023.shape(), Shen2023.coordinates())
+        .run_config(&Shen2023.shape(), Shen2023.coordinates(), &Shen2023)
         .unwrap_or_else(|e| panic!("{e}"))
 }
 

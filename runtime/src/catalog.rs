@@ -3,13 +3,14 @@
 //! `ControllerOf<M>`) and the macros that wire a generated crate to both, every const-generic
 //! dimension derived in one place from the crate's own shape. The top of the runtime's layers.
 
+use crate::control::design::Designer;
 use crate::model::evaluation::{EvalError, Evaluation};
 use crate::model::Shape;
 use crate::sim::engine::{Outcome, Progress, RunConfig, SimError};
 
 /// A registered model behind a pointer: what the CLI and other by-name users need, with the
 /// dimensions fixed inside by [`generated_model!`](crate::generated_model).
-pub trait AnyModel: Sync {
+pub trait AnyModel: Designer + Sync {
     /// Model name (the model file's stem).
     fn name(&self) -> &'static str;
     /// Coordinate names in ζ order.
@@ -126,6 +127,22 @@ macro_rules! generated_model {
                 { 2 * $krate::MODES },
             >;
             type State = $crate::numerics::integrator::State<{ $krate::DOF }>;
+        }
+
+        impl $crate::control::design::Designer for $ty {
+            fn design(
+                &self,
+                request: &$crate::control::design::DesignRequest,
+            ) -> Result<$crate::control::design::Design, $crate::control::design::DesignError> {
+                $crate::control::design::design::<
+                    $ty,
+                    { $krate::DOF },
+                    { $krate::JOINTS + $krate::MODES },
+                    { $krate::JOINTS },
+                    { $krate::MODES },
+                    { 2 * $krate::MODES },
+                >(request)
+            }
         }
 
         impl $crate::catalog::AnyModel for $ty {

@@ -203,7 +203,7 @@ fn rigid2_refuses_the_lqr() {
     let text = rigid2(true).replace("{ID}", "full");
     let sc = Scenario::from_str(&text, "rigid2.toml").expect("parses");
     let e = sc
-        .run_config(&Rigid2.shape(), Rigid2.coordinates())
+        .run_config(&Rigid2.shape(), Rigid2.coordinates(), &Rigid2)
         .expect_err("no modes for the LQR");
     assert_eq!(e.field, "controller.lqr.enabled", "{e}");
     assert!(e.message.contains("rigid2"), "{e}");
@@ -319,7 +319,7 @@ fn fixed2_refuses_the_momentum_estimator() {
     let text = fixed2(0.3, "kind = \"momentum\"");
     let sc = Scenario::from_str(&text, "fixed2.toml").expect("parses");
     let e = sc
-        .run_config(&Fixed2.shape(), Fixed2.coordinates())
+        .run_config(&Fixed2.shape(), Fixed2.coordinates(), &Fixed2)
         .expect_err("no base momentum");
     assert_eq!(e.field, "controller.estimator.kind", "{e}");
     assert!(e.message.contains("fixed2"), "{e}");

@@ -124,7 +124,7 @@ fn vocabulary() -> Vocabulary {
 fn load(text: &str) -> Result<(), InputError> {
     let sc = Scenario::from_str(text, FILE)?;
     if let Some(model) = flexarm_registry::find(&sc.model) {
-        sc.run_config(&model.shape(), model.coordinates())?;
+        sc.run_config(&model.shape(), model.coordinates(), model)?;
     }
     Ok(())
 }

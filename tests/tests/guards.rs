@@ -388,7 +388,7 @@ impl Driver<9> for Kick {
 
 fn run_kick(sc: &Scenario, mut kick: Kick) -> Result<Outcome, SimError> {
     let plant = Plant::<Shen2023, 9>::new(sc.run.payload, &sc.run.damping, Disturbance::None);
-    let config = sc.run_config(&Shen2023.shape(), Shen2023.coordinates())?;
+    let config = sc.run_config(&Shen2023.shape(), Shen2023.coordinates(), &Shen2023)?;
     run_with(&config, &plant, &mut kick, &mut |_, _| {})
 }
 

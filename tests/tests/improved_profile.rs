@@ -88,7 +88,7 @@ fn settings_with(from: &str, to: &str) -> Result<(), String> {
     assert!(text.contains(from), "{from}");
     let sc =
         Scenario::from_str(&text.replace(from, to), "edited.toml").map_err(|e| e.to_string())?;
-    sc.run_config(&Shen2023.shape(), Shen2023.coordinates())
+    sc.run_config(&Shen2023.shape(), Shen2023.coordinates(), &Shen2023)
         .map(|_| ())
         .map_err(|e| e.to_string())
 }

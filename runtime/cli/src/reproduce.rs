@@ -99,7 +99,7 @@ fn job(profile: &str, run: String, path: &Path, shorten: Option<f64>) -> Result<
         }
         sc.run.shorten(samples);
     }
-    let config = sc.run_config(&model.shape(), model.coordinates())?;
+    let config = sc.run_config(&model.shape(), model.coordinates(), model)?;
     let events = has_events.then(|| {
         config
             .events

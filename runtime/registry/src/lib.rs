@@ -25,6 +25,6 @@ pub fn unknown(name: &str) -> String {
 /// Runs a scenario on the registered model it names.
 pub fn run_scenario(sc: &Scenario, progress: Progress) -> Result<Outcome, SimError> {
     let model = find(&sc.model).ok_or_else(|| sc.error("model", unknown(&sc.model)))?;
-    let config = sc.run_config(&model.shape(), model.coordinates())?;
+    let config = sc.run_config(&model.shape(), model.coordinates(), model)?;
     model.run(&config, progress)
 }

@@ -3,6 +3,7 @@
 //! composed into one sampled closed loop on the desired path.
 
 pub mod composite;
+pub mod design;
 pub mod path;
 pub mod payload_estimator;
 pub mod rbf_network;

@@ -1,6 +1,7 @@
 //! Immutable settings of the composite controller, sized by the model at run time and checked
 //! against it when the controller is built.
 
+use super::design::Design;
 use super::path::Path;
 use super::payload_estimator::{EstimatorSettings, Regression};
 use super::tracking_differentiator::CascadeParams;
@@ -102,4 +103,6 @@ pub struct ControllerSettings {
     pub startup: Startup,
     /// The model the tracking law inverts.
     pub inverse_dynamics: InverseDynamics,
+    /// The from-model design the unset settings came from (docs/model.md §9), for the record.
+    pub design: Option<Design>,
 }

@@ -2,10 +2,11 @@
 //! their documented defaults (the paper's values, docs/model.md §4).
 
 use super::schema::{
-    RawController, RawControllerKind, RawEstimator, RawEstimatorKind, RawInverseDynamics, RawLqr,
-    RawManifold, RawNetwork, RawRates, RawStartup, RawTd,
+    RawController, RawControllerKind, RawDesign, RawEstimator, RawEstimatorKind,
+    RawInverseDynamics, RawLqr, RawManifold, RawNetwork, RawRates, RawStartup, RawTd,
 };
 use super::Scenario;
+use crate::control::design::{Design, DesignRequest, Designer};
 use crate::control::path::Path;
 use crate::control::payload_estimator::{ChangeDetection, EstimatorSettings, Regression};
 use crate::control::settings::{
@@ -68,6 +69,7 @@ pub(super) fn settings(
     sc: &Scenario,
     c: &RawController,
     shape: &Shape,
+    designer: &dyn Designer,
 ) -> Result<ControllerSettings, InputError> {
     let ck = Check {
         sc,
@@ -88,8 +90,54 @@ pub(super) fn settings(
     }
     // Checked in file order, so the first bad field is the one reported.
     let nominal = ck.scalar("controller.nominal_payload", c.nominal_payload, 0.0, 1e4)?;
-    let lambda = ck.per_joint("controller.lambda", &c.lambda, true)?;
-    let kv = ck.per_joint("controller.kv", &c.kv, true)?;
+    let period = 1.0 / sc.run.control_rate;
+    let path = match &sc.path {
+        None => Path::Paper,
+        Some(raw) => Path::from_raw(raw, &sc.source(), &sc.directory(), shape.joints)?,
+    };
+    let design = match c.design.unwrap_or(RawDesign::Manual) {
+        RawDesign::Manual => None,
+        RawDesign::FromModel => Some(
+            designer
+                .design(&DesignRequest {
+                    nominal_payload: nominal,
+                    path: &path,
+                    joints: shape.joints,
+                    duration: sc.run.duration,
+                    period,
+                })
+                .map_err(|e| ck.error("controller.design", e.to_string()))?,
+        ),
+    };
+    let gain = |field: &str, v: &Option<Vec<f64>>, designed: Option<&Vec<f64>>| match (v, designed)
+    {
+        (Some(v), _) => ck.per_joint(field, v, true),
+        (None, Some(d)) => Ok(d.clone()),
+        (None, None) => Err(ck.error(
+            field,
+            "is required (one value per joint), or set design = \"from-model\"".into(),
+        )),
+    };
+    let lambda = gain(
+        "controller.lambda",
+        &c.lambda,
+        design.as_ref().map(|d| &d.lambda),
+    )?;
+    let kv = gain("controller.kv", &c.kv, design.as_ref().map(|d| &d.kv))?;
+    if let Some(d) = &design {
+        if c.lambda.is_none() && c.kv.is_none() && sc.run.control_rate < d.min_control_rate {
+            return Err(ck.sc.error(
+                "control_rate",
+                format!(
+                    "is {} Hz and the from-model design's gains need at least {:.0} Hz on model {} (the zero-order hold and the fastest mode, docs/model.md §9); set control_rate = {} or set lambda and kv",
+                    sc.run.control_rate,
+                    d.min_control_rate,
+                    sc.model,
+                    (d.min_control_rate / 500.0).ceil() * 500.0
+                ),
+            ));
+        }
+    }
     let epsilon_m = ck.scalar(
         "controller.epsilon_m",
         c.epsilon_m
@@ -103,10 +151,9 @@ pub(super) fn settings(
         0.0,
         1e3,
     )?;
-    let period = 1.0 / sc.run.control_rate;
-    let td = td(&ck, c.td.as_ref(), period)?;
+    let td = td(&ck, c.td.as_ref(), period, design.as_ref())?;
     let (estimator, estimator_every) = match (&c.estimator, computed_torque) {
-        (Some(est), false) => estimator(&ck, est, nominal, shape)?,
+        (Some(est), false) => estimator(&ck, est, nominal, shape, design.as_ref())?,
         _ => (None, 1),
     };
     let network = match (&c.network, computed_torque) {
@@ -114,7 +161,7 @@ pub(super) fn settings(
         _ => None,
     };
     let lqr = match (&c.lqr, computed_torque) {
-        (Some(l), false) => lqr(&ck, l, shape, period)?,
+        (Some(l), false) => lqr(&ck, l, shape, period, design.as_ref())?,
         _ => None,
     };
     let startup = match &c.startup {
@@ -122,10 +169,6 @@ pub(super) fn settings(
         Some(RawStartup::Blend { duration }) => Startup::Blend {
             duration: ck.scalar("controller.startup.duration", *duration, period, 1e3)?,
         },
-    };
-    let path = match &sc.path {
-        None => Path::Paper,
-        Some(raw) => Path::from_raw(raw, &sc.source(), &sc.directory(), shape.joints)?,
     };
     Ok(ControllerSettings {
         lambda,
@@ -142,19 +185,30 @@ pub(super) fn settings(
         period,
         path,
         startup,
-        inverse_dynamics: match c.inverse_dynamics.unwrap_or(RawInverseDynamics::Slow) {
-            RawInverseDynamics::Slow => InverseDynamics::Slow,
-            RawInverseDynamics::Full => InverseDynamics::Full,
+        inverse_dynamics: match (c.inverse_dynamics, &design) {
+            (Some(RawInverseDynamics::Slow), _) => InverseDynamics::Slow,
+            (Some(RawInverseDynamics::Full), _) => InverseDynamics::Full,
+            (None, Some(d)) => d.law(),
+            (None, None) => InverseDynamics::Slow,
         },
+        design,
     })
 }
 
 /// Per-joint TD cascades; by default the paper's (joint 1's on joint 1, joint 2's on every
 /// further joint), each checked against the sample period.
-fn td(ck: &Check, raw: Option<&RawTd>, period: f64) -> Result<Vec<CascadeParams>, InputError> {
-    let td = match raw {
-        None => paper_defaults(ck.joints),
-        Some(t) => {
+fn td(
+    ck: &Check,
+    raw: Option<&RawTd>,
+    period: f64,
+    design: Option<&Design>,
+) -> Result<Vec<CascadeParams>, InputError> {
+    let td = match (raw, design) {
+        (None, None) => paper_defaults(ck.joints),
+        (None, Some(d)) => d
+            .td(ck.joints)
+            .map_err(|e| ck.error("controller.design", e))?,
+        (Some(t), _) => {
             let r1 = ck.per_joint("controller.td.stage1_r", &t.stage1_r, true)?;
             let h1 = ck.per_joint("controller.td.stage1_h0", &t.stage1_h0, true)?;
             let r2 = ck.per_joint("controller.td.stage2_r", &t.stage2_r, true)?;
@@ -195,6 +249,7 @@ fn estimator(
     est: &RawEstimator,
     nominal: f64,
     shape: &Shape,
+    design: Option<&Design>,
 ) -> Result<(Option<(Regression, EstimatorSettings)>, usize), InputError> {
     let frozen = est.kind == RawEstimatorKind::Frozen;
     if frozen && est.row_weights.is_some() {
@@ -307,7 +362,8 @@ fn estimator(
         row_weights,
         min_excitation: ck.scalar(
             "controller.estimator.min_excitation",
-            est.min_excitation.unwrap_or(1e-12),
+            est.min_excitation
+                .unwrap_or(design.map_or(1e-12, |d| d.min_excitation)),
             0.0,
             1e6,
         )?,
@@ -373,6 +429,7 @@ fn lqr(
     l: &RawLqr,
     shape: &Shape,
     period: f64,
+    design: Option<&Design>,
 ) -> Result<Option<LqrSettings>, InputError> {
     if l.enabled && shape.modes == 0 {
         return Err(ck.error(
@@ -390,8 +447,13 @@ fn lqr(
             .take(n)
             .collect()
     };
-    let q = l.q.clone().unwrap_or_else(|| paper_diagonal(nx));
-    let r = l.r.clone().unwrap_or_else(|| paper_diagonal(ck.joints));
+    let q =
+        l.q.clone()
+            .unwrap_or_else(|| design.map_or_else(|| paper_diagonal(nx), |d| d.lqr_q.clone()));
+    let r = l
+        .r
+        .clone()
+        .unwrap_or_else(|| design.map_or_else(|| paper_diagonal(ck.joints), |d| d.lqr_r.clone()));
     if q.len() != nx || q.iter().any(|x| !(x.is_finite() && *x >= 0.0)) {
         return Err(ck.error(
             "controller.lqr.q",

@@ -6,6 +6,7 @@
 mod controller;
 mod schema;
 
+use crate::control::design::Designer;
 use crate::dynamics::plant::Disturbance;
 use crate::input::{number, InputError, Source};
 use crate::model::Shape;
@@ -173,11 +174,17 @@ impl Scenario {
 
     /// The run this scenario describes on a model of the given shape: every size checked,
     /// the controller's unset fields at their documented defaults.
-    pub fn run_config(&self, shape: &Shape, names: &[&str]) -> Result<RunConfig, InputError> {
+    pub fn run_config(
+        &self,
+        shape: &Shape,
+        names: &[&str],
+        designer: &dyn Designer,
+    ) -> Result<RunConfig, InputError> {
         self.check_model(shape, names)?;
         let mut config = self.run.clone();
         if let Some(c) = &self.controller {
-            config.control = Control::Composite(Box::new(controller::settings(self, c, shape)?));
+            config.control =
+                Control::Composite(Box::new(controller::settings(self, c, shape, designer)?));
         }
         Ok(config)
     }

@@ -44,8 +44,9 @@ pub(super) enum RawEvent {
 pub(super) struct RawController {
     pub(super) kind: RawControllerKind,
     pub(super) nominal_payload: f64,
-    pub(super) lambda: Vec<f64>,
-    pub(super) kv: Vec<f64>,
+    pub(super) design: Option<RawDesign>,
+    pub(super) lambda: Option<Vec<f64>>,
+    pub(super) kv: Option<Vec<f64>>,
     pub(super) epsilon_m: Option<f64>,
     pub(super) boundary_layer: Option<f64>,
     pub(super) rates: Option<RawRates>,
@@ -69,6 +70,15 @@ pub(super) enum RawControllerKind {
 pub(super) enum RawStartup {
     None,
     Blend { duration: f64 },
+}
+
+#[derive(Deserialize, Copy, Clone, Debug, PartialEq)]
+#[serde(rename_all = "kebab-case")]
+pub(super) enum RawDesign {
+    /// Every setting from the file (or its documented default).
+    Manual,
+    /// Unset settings from the model (docs/model.md §9).
+    FromModel,
 }
 
 #[derive(Deserialize, Copy, Clone, Debug, PartialEq)]

@@ -1,8 +1,9 @@
 //! What a run produces: the typed [`Trajectory`] (written as trajectory.csv) and the
 //! [`Summary`] (summary.json), and the one atomic writer every output file goes through.
 
-use super::engine::{Outcome, RunConfig, SimError};
+use super::engine::{Control, Outcome, RunConfig, SimError};
 use super::events::EventRecord;
+use crate::control::design::Design;
 use crate::model::GeneratedModel;
 use crate::numerics::integrator::{Method, Stats};
 use serde::Serialize;
@@ -64,6 +65,9 @@ pub struct Summary {
     /// When the driver noticed things (a closed loop: the estimator's change detections, s).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub controller_marks: BTreeMap<String, Vec<f64>>,
+    /// The from-model controller design and the figures behind it (docs/model.md §9).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<Design>,
     /// Momentum of the first row and the momentum exchanged since, for the drift.
     #[serde(skip)]
     momentum_reference: Option<[f64; 3]>,
@@ -99,6 +103,10 @@ impl Summary {
             final_zeta: vec![],
             controller_counters: BTreeMap::new(),
             controller_marks: BTreeMap::new(),
+            design: match &config.control {
+                Control::Composite(settings) => settings.design.clone(),
+                Control::OpenLoop(_) => None,
+            },
             momentum_reference: None,
             exchanged: [0.0; 3],
             wall_s: 0.0,

@@ -1,0 +1,350 @@
+//! Controller settings designed from the model (`[controller] design = "from-model"`,
+//! docs/model.md §9): the path, the held-joint and free modes along it and the joint inertias
+//! turn into the slow loop's bandwidth, the law, the gains, the sample-rate bound, the TD, the
+//! LQR weights and the estimator's excitation threshold. Explicit scenario values override.
+
+use super::path::Path;
+use super::settings::InverseDynamics;
+use super::tracking_differentiator::{CascadeParams, TdParams};
+use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
+use crate::dynamics::plant::PlantError;
+use crate::model::GeneratedModel;
+use crate::numerics::riccati::solve_care;
+use nalgebra::{DMatrix, SMatrix};
+use serde::Serialize;
+
+/// Configurations along the path the design samples.
+pub const PATH_SAMPLES: usize = 64;
+/// Time-scale separation ω₁/ω_c the singular-perturbation split needs to be trusted (below
+/// it the slow model's quasi-static modes do not hold and the law inverts the full model).
+pub const SEPARATION: f64 = 3.0;
+/// Sampled velocity loop: G·T/J_hf ≤ this (discrete pole 1 − GT/J ≥ 0.5, the zero-order-hold
+/// limit is 2; docs/model.md §6).
+pub const HOLD_MARGIN: f64 = 0.5;
+/// Fastest retained mode per sample under the full law: ω_max·T ≤ this (it cancels the modes'
+/// reaction from sampled measurements; 0.35–0.4 went unstable on the EI × 100 arm, 0.08 did not).
+pub const MODE_PER_SAMPLE: f64 = 0.1;
+/// The same under the slow law, which feeds no modal measurement back except through the LQR
+/// (the fast poles the LQR places count here too).
+pub const SLOW_MODE_PER_SAMPLE: f64 = 0.2;
+/// The full law's acceleration gain per sample: Kv·T (the improved profile's 0.4).
+pub const FULL_GAIN_PER_SAMPLE: f64 = 0.4;
+/// Damping ratio the LQR gives the least damped fast mode at the start configuration.
+pub const LQR_DAMPING: f64 = 0.1;
+/// The excitation threshold as a fraction of the regressor's scale on the path.
+pub const EXCITATION_FRACTION: f64 = 1e-6;
+
+/// What the design needs besides the model.
+#[derive(Clone, Debug)]
+pub struct DesignRequest<'a> {
+    /// The payload mass the controller starts from (kg).
+    pub nominal_payload: f64,
+    /// The desired path.
+    pub path: &'a Path,
+    /// Joints of the path.
+    pub joints: usize,
+    /// Run duration (s): the path is sampled over it.
+    pub duration: f64,
+    /// Control period of the scenario (s).
+    pub period: f64,
+}
+
+/// The designed settings and the figures they came from (written to summary.json).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Design {
+    /// The path's frequency: max over joints of RMS(θ̈d)/RMS(θ̇d) (rad/s).
+    pub omega_path: f64,
+    /// Lowest held-joint mode along the path at the nominal payload (rad/s).
+    pub omega_first_mode: f64,
+    /// Highest free (joints unactuated) mode along the path (rad/s).
+    pub omega_max_mode: f64,
+    /// Slow-loop bandwidth ω_c = √(ω_path ω₁) (rad/s).
+    pub omega_slow: f64,
+    /// ω₁/ω_c, the time-scale separation singular perturbation assumes.
+    pub separation: f64,
+    /// The law: `slow` (paper eq. 35 on the slow subsystem) or `full`.
+    pub inverse_dynamics: &'static str,
+    /// Λ per joint (rad/s).
+    pub lambda: Vec<f64>,
+    /// Kv per joint (torque gain N·m·s/rad for `slow`, acceleration gain 1/s for `full`).
+    pub kv: Vec<f64>,
+    /// Lowest control rate these gains allow (Hz).
+    pub min_control_rate: f64,
+    /// TD h0 of both stages (s) and r of stage 1 and 2.
+    pub td_h0: f64,
+    /// TD r of the stage giving θ̇ and of the stage giving θ̈.
+    pub td_r: [f64; 2],
+    /// Diagonal of the LQR's Q (L = [z − z̄; μż]): K̃ and N̄ff⁻¹, the fast energy.
+    pub lqr_q: Vec<f64>,
+    /// Diagonal of R: ρ·N̄rr, ρ set for the damping target.
+    pub lqr_r: Vec<f64>,
+    /// The estimator's excitation threshold (regressor units squared).
+    pub min_excitation: f64,
+}
+
+/// Why a design failed.
+#[derive(Debug, thiserror::Error)]
+pub enum DesignError {
+    /// The model could not be evaluated along the path.
+    #[error("the model is singular along the path: {0}")]
+    Plant(#[from] PlantError),
+    /// The path does not move (no frequency to design against).
+    #[error("the desired path does not move over the run, so it sets no bandwidth")]
+    StillPath,
+    /// The model has no modes to place the bandwidth below.
+    #[error("the model has no modes (all-rigid links): the design places the bandwidth below the lowest mode")]
+    NoModes,
+    /// No R gives the LQR its damping target.
+    #[error("no LQR weight reaches a damping ratio of {LQR_DAMPING} on the fast modes")]
+    Lqr,
+}
+
+/// Something that designs controller settings for its model (a registered model).
+pub trait Designer {
+    /// The design for `request`.
+    fn design(&self, request: &DesignRequest) -> Result<Design, DesignError>;
+}
+
+/// The design for model `M` (N coordinates, NR joints, NF modes, NX = 2·NF).
+pub fn design<
+    M: GeneratedModel<N>,
+    const N: usize,
+    const NV: usize,
+    const NR: usize,
+    const NF: usize,
+    const NX: usize,
+>(
+    request: &DesignRequest,
+) -> Result<Design, DesignError> {
+    if NF == 0 {
+        return Err(DesignError::NoModes);
+    }
+    let model = JointSpaceModel::<M, N, NV, NR, NF>::new(request.nominal_payload);
+    let mut ws = JointSpaceWorkspace::<N>::default();
+    let (mut theta, mut rate, mut acc) = ([0.0; NR], [0.0; NR], [0.0; NR]);
+    let (mut rate_sq, mut acc_sq, mut jerk_max, mut acc_max) =
+        ([0.0; NR], [0.0; NR], 0.0f64, 0.0f64);
+    let (mut omega_1, mut omega_max) = (f64::INFINITY, 0.0f64);
+    let (mut m_max, mut j_min) = ([0.0f64; NR], [f64::INFINITY; NR]);
+    let mut speed_sq = Vec::with_capacity(PATH_SAMPLES);
+    let dt = request.duration / PATH_SAMPLES as f64;
+    let mut previous_acc: Option<[f64; NR]> = None;
+    for k in 0..PATH_SAMPLES {
+        request
+            .path
+            .evaluate(k as f64 * dt, &mut theta, &mut rate, &mut acc);
+        for i in 0..NR {
+            rate_sq[i] += rate[i] * rate[i];
+            acc_sq[i] += acc[i] * acc[i];
+            acc_max = acc_max.max(acc[i].abs());
+        }
+        if let Some(prev) = previous_acc {
+            for i in 0..NR {
+                jerk_max = jerk_max.max((acc[i] - prev[i]).abs() / dt);
+            }
+        }
+        previous_acc = Some(acc);
+        let held = model.held_joint_frequencies(&mut ws, &theta)?;
+        omega_1 = omega_1.min(held[0]);
+        let sp = model.singular_perturbation(&mut ws, &theta, &[0.0; NR])?;
+        omega_max = omega_max.max(free_frequencies::<M, N, NR, NF>(&sp)?);
+        for i in 0..NR {
+            m_max[i] = m_max[i].max(sp.m_rr[(i, i)]);
+            j_min[i] = j_min[i].min(1.0 / sp.n_rr[(i, i)]);
+        }
+        // The payload point's speed on the rigid arm at the path's rates (base at rest).
+        let mut zeta = [0.0; N];
+        zeta[M::BASE..M::BASE + NR].copy_from_slice(&theta);
+        let mut jp = [[0.0; N]; 2];
+        M::payload_jacobian(&zeta, &M::trig(&zeta), &mut jp);
+        let v: f64 = jp
+            .iter()
+            .map(|row| {
+                let s: f64 = (0..NR).map(|i| row[M::BASE + i] * rate[i]).sum();
+                s * s
+            })
+            .sum();
+        speed_sq.push(v);
+    }
+    let omega_path = (0..NR)
+        .filter(|&i| rate_sq[i] > 0.0)
+        .map(|i| (acc_sq[i] / rate_sq[i]).sqrt())
+        .fold(0.0, f64::max);
+    if omega_path <= 0.0 || !omega_path.is_finite() {
+        return Err(DesignError::StillPath);
+    }
+    let omega_slow = (omega_path * omega_1).sqrt();
+    let separation = omega_1 / omega_slow;
+    let period = request.period;
+    let (law, lambda, kv, min_rate, bandwidth) = if separation >= SEPARATION {
+        // Slow law: s-pole Kv/M̄rr ≥ ω_c everywhere on the path; the velocity gain
+        // G = ΛM̄rr + Kv acts on the joint's high-frequency inertia J_hf = 1/N̄ii.
+        let kv: Vec<f64> = m_max.iter().map(|m| omega_slow * m).collect();
+        let hold = (0..NR)
+            .map(|i| (omega_slow * m_max[i] + kv[i]) / (HOLD_MARGIN * j_min[i]))
+            .fold(0.0, f64::max);
+        (
+            InverseDynamics::Slow,
+            vec![omega_slow; NR],
+            kv,
+            hold.max(omega_max / SLOW_MODE_PER_SAMPLE),
+            2.0 * omega_slow,
+        )
+    } else {
+        // Full law: acceleration gains at the sampled loop's limit with a margin, and a rate
+        // that resolves the fastest mode whose reaction it cancels.
+        let kv = FULL_GAIN_PER_SAMPLE / period;
+        (
+            InverseDynamics::Full,
+            vec![kv / 10.0; NR],
+            vec![kv; NR],
+            omega_max / MODE_PER_SAMPLE,
+            kv,
+        )
+    };
+    // TD: h0 a tenth of the loop's time constant (at least one period); r so the TD's
+    // acceleration bound is 10× the path's and the linear region covers 1/h0².
+    let td_h0 = (0.1 / bandwidth).clamp(period, 100.0 * period);
+    let td_r = [
+        (10.0 / (td_h0 * td_h0)).max(10.0 * acc_max),
+        (10.0 / (td_h0 * td_h0)).max(10.0 * jerk_max),
+    ];
+    let mut theta0 = [0.0; NR];
+    request.path.evaluate(0.0, &mut theta0, &mut rate, &mut acc);
+    let (lqr_q, lqr_r, lqr_fastest) =
+        lqr_weights::<M, N, NV, NR, NF, NX>(&model, &mut ws, &theta0)?;
+    speed_sq.sort_by(f64::total_cmp);
+    let scale = speed_sq[speed_sq.len() / 2].max(f64::MIN_POSITIVE);
+    Ok(Design {
+        omega_path,
+        omega_first_mode: omega_1,
+        omega_max_mode: omega_max,
+        omega_slow,
+        separation,
+        inverse_dynamics: match law {
+            InverseDynamics::Slow => "slow",
+            InverseDynamics::Full => "full",
+        },
+        lambda,
+        kv,
+        min_control_rate: min_rate.max(lqr_fastest / SLOW_MODE_PER_SAMPLE),
+        td_h0,
+        td_r,
+        lqr_q,
+        lqr_r,
+        min_excitation: EXCITATION_FRACTION * scale,
+    })
+}
+
+impl Design {
+    /// The law as the settings' type.
+    pub fn law(&self) -> InverseDynamics {
+        if self.inverse_dynamics == "slow" {
+            InverseDynamics::Slow
+        } else {
+            InverseDynamics::Full
+        }
+    }
+
+    /// The designed TD cascade, the same for every joint.
+    pub fn td(&self, joints: usize) -> Result<Vec<CascadeParams>, String> {
+        let stage = |r: f64| TdParams::new(r, self.td_h0).map_err(|e| e.to_string());
+        let p = CascadeParams {
+            stage1: stage(self.td_r[0])?,
+            stage2: stage(self.td_r[1])?,
+        };
+        Ok(vec![p; joints])
+    }
+}
+
+/// Highest frequency of the modes with the joints free (zero torque):
+/// K_ff v = ω² S v, S = M*ff − M*fr M*rr⁻¹ M*rf = N̄ff⁻¹.
+fn free_frequencies<M: GeneratedModel<N>, const N: usize, const NR: usize, const NF: usize>(
+    sp: &crate::dynamics::joint_space::SingularPerturbation<NR, NF>,
+) -> Result<f64, PlantError> {
+    // ω² are the eigenvalues of N̄ff K (similar to the symmetric K^½ N̄ff K^½).
+    let k: Vec<f64> = (0..NF).map(|i| M::STIFFNESS[M::BASE + NR + i]).collect();
+    let a = DMatrix::from_fn(NF, NF, |i, j| k[i].sqrt() * sp.n_ff[(i, j)] * k[j].sqrt());
+    Ok(a.symmetric_eigenvalues()
+        .iter()
+        .fold(0.0f64, |w, x| w.max(x.max(0.0).sqrt())))
+}
+
+/// Q = diag(K̃, N̄ff⁻¹ diagonal) (the fast subsystem's potential and kinetic energy in L) and
+/// R = ρ·diag(N̄rr) with ρ the largest (least authority) that gives every fast mode a damping
+/// ratio of at least [`LQR_DAMPING`] at θ0 (bisection on log ρ).
+fn lqr_weights<
+    M: GeneratedModel<N>,
+    const N: usize,
+    const NV: usize,
+    const NR: usize,
+    const NF: usize,
+    const NX: usize,
+>(
+    model: &JointSpaceModel<M, N, NV, NR, NF>,
+    ws: &mut JointSpaceWorkspace<N>,
+    theta0: &[f64; NR],
+) -> Result<(Vec<f64>, Vec<f64>, f64), DesignError> {
+    let sp = model.singular_perturbation(ws, theta0, &[0.0; NR])?;
+    let (a, b) = sp.fast_system::<NX>();
+    let inverse_nff = sp
+        .n_ff
+        .try_inverse()
+        .ok_or(PlantError::SingularMassMatrix)?;
+    let q_diag: Vec<f64> = (0..NF)
+        .map(|i| sp.k_tilde[(i, i)])
+        .chain((0..NF).map(|i| inverse_nff[(i, i)]))
+        .collect();
+    let q = SMatrix::<f64, NX, NX>::from_fn(|i, j| if i == j { q_diag[i] } else { 0.0 });
+    // The closed-loop fast poles in real time (fast time is t/μ): their damping and fastest.
+    let poles = |rho: f64| -> Option<(f64, f64)> {
+        let r = SMatrix::<f64, NR, NR>::from_fn(
+            |i, j| {
+                if i == j {
+                    rho * sp.n_rr[(i, i)]
+                } else {
+                    0.0
+                }
+            },
+        );
+        let sol = solve_care(&a, &b, &q, &r).ok()?;
+        let closed = a - b * sol.k;
+        let eig = DMatrix::from_fn(NX, NX, |i, j| closed[(i, j)]).complex_eigenvalues();
+        Some((
+            eig.iter()
+                .map(|l| -l.re / l.norm().max(f64::MIN_POSITIVE))
+                .fold(f64::INFINITY, f64::min),
+            eig.iter().map(|l| l.norm()).fold(0.0, f64::max) / sp.mu,
+        ))
+    };
+    let damping = |rho: f64| poles(rho).map(|p| p.0);
+    // Damping falls as ρ grows (less authority): step down from ρ = 1 to a ρ that meets the
+    // target, then bisect on log ρ for the largest that does.
+    let meets = |e: f64| damping(10f64.powf(e)).is_some_and(|z| z >= LQR_DAMPING);
+    let mut lo = 0.0f64;
+    while !meets(lo) {
+        lo -= 1.0;
+        if lo < -12.0 {
+            return Err(DesignError::Lqr);
+        }
+    }
+    let mut hi = lo + 1.0;
+    while meets(hi) && hi < 12.0 {
+        (lo, hi) = (hi, hi + 1.0);
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if meets(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let rho = 10f64.powf(lo);
+    let fastest = poles(rho).map_or(0.0, |p| p.1);
+    Ok((
+        q_diag,
+        (0..NR).map(|i| rho * sp.n_rr[(i, i)]).collect(),
+        fastest,
+    ))
+}
