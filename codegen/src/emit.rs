@@ -4,7 +4,7 @@
 use crate::cse::{Op, OpCount, OpId, Program};
 use crate::dynamics::Dynamics;
 use crate::expr::{ExprId, ExprStore, SymId};
-use crate::model::{BaseKind, Model};
+use crate::model::{BaseKind, Boundary, Model};
 use proc_macro2::{Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -80,6 +80,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         format!(" Coordinates ζ = [{}].", names.join(", ")),
         " The payload mass m enters linearly: M = M0 + m·Cm, H = H0 + m·CH.".to_string(),
         " The payload point rp(ζ) and its Jacobian Jp = ∂rp/∂ζ give Cm = Jpᵀ Jp.".to_string(),
+        " Link i deflects by u(x) = Σj φij(x) qij: `mode_shape` gives each φ.".to_string(),
     ];
     let lib_rs: String = header_lines
         .iter()
@@ -198,6 +199,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
             entries: Entries::Rows(&dynamics.nested.jp),
         }],
     );
+    let shapes = mode_shape_tokens(dynamics);
     let max_payload = match model.max_payload {
         Some(m) => float(m),
         None => quote!(f64::INFINITY),
@@ -216,6 +218,11 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
     assert_eq!(layout.dof(), dynamics.dof(), "ζ follows the model's layout");
     let (links, modes, base) = (lit(layout.links()), lit(layout.modes()), lit(layout.base));
     let modes_per_link = layout.modes_per_link.iter().map(|&m| lit(m));
+    let mode_link = layout
+        .modes_per_link
+        .iter()
+        .enumerate()
+        .flat_map(|(link, &m)| std::iter::repeat_n(lit(link), m));
     let tokens = quote! {
         #![doc = #module_doc]
         #![allow(clippy::approx_constant)]
@@ -230,6 +237,10 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         pub const MODES: usize = #modes;
         /// Modal coordinates of each link, from the base outwards.
         pub const MODES_PER_LINK: [usize; LINKS] = [#(#modes_per_link),*];
+        /// Link lengths l (m), from the base outwards: the range 0 ≤ x ≤ l of [`mode_shape`].
+        pub const LINK_LENGTHS: [f64; LINKS] = parameters::LENGTH;
+        /// Link of each modal coordinate (0-based), in ζ order: `ζ[MODE_START + k]` deflects link `MODE_LINK[k]`.
+        pub const MODE_LINK: [usize; MODES] = [#(#mode_link),*];
         /// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
         pub const BASE_COORDINATES: usize = #base;
         /// Index in ζ of θ1: ζ is ordered base, joints, then modes, so the joints are `ζ[JOINT_START..MODE_START]`.
@@ -274,6 +285,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         #partials
         #position
         #jacobian
+        #shapes
         #modal
         #params
     };
@@ -351,6 +363,131 @@ fn sin_cos_tokens() -> TokenStream {
             } else {
                 (s, c)
             }
+        }
+    }
+}
+
+/// `mode_shape` and what it needs: one match arm per modal coordinate calling the shape of its
+/// link's boundary conditions with the named constants of [`modal_constants`], the shape
+/// helpers, and a core-only `exp` when a clamped-free link has modes.
+fn mode_shape_tokens(d: &Dynamics) -> TokenStream {
+    let mut arms = Vec::new();
+    let (mut pinned, mut clamped) = (false, false);
+    for (i, lm) in d.link_modes.iter().enumerate() {
+        for j in 0..lm.modes.len() {
+            let k = lit(arms.len());
+            let constant = |suffix: &str| {
+                let ident = format_ident!("LINK{}_MODE{}_{}", i + 1, j + 1, suffix);
+                quote!(modal::#ident)
+            };
+            let beta = constant("BETA");
+            arms.push(match lm.boundary {
+                Boundary::PinnedPinned => {
+                    pinned = true;
+                    quote! { #k => pinned_pinned(#beta, x), }
+                }
+                Boundary::ClampedFree => {
+                    clamped = true;
+                    let (sigma, one_minus_sigma) = (constant("SIGMA"), constant("ONE_MINUS_SIGMA"));
+                    quote! { #k => clamped_free(#beta, #sigma, #one_minus_sigma, x), }
+                }
+                Boundary::Rigid => unreachable!("rigid links have no modes"),
+            });
+        }
+    }
+    let doc = " Mode shape φ of modal coordinate `mode` (0-based among the [`MODES`], ζ order: \
+               `ζ[MODE_START + mode]`) at `x` (m) from the root of its link [`MODE_LINK`], \
+               0 ≤ x ≤ l ([`LINK_LENGTHS`]): the Euler–Bernoulli eigenfunction of the derivation, \
+               normalised to ∫₀ˡ φ² dx = l (docs/model.md §1.4), so the link deflects by \
+               u(x) = Σ φ(x) q over its modes. A `mode` ≥ [`MODES`] has no shape and gives 0.0.";
+    let doc = if arms.is_empty() {
+        format!("{doc} This model has no modes: always 0.0.")
+    } else {
+        doc.to_string()
+    };
+    let body = if arms.is_empty() {
+        quote! {
+            let _ = (mode, x);
+            0.0
+        }
+    } else {
+        quote! {
+            match mode {
+                #(#arms)*
+                _ => 0.0,
+            }
+        }
+    };
+    let pinned = pinned.then(|| {
+        quote! {
+            /// φ(x) = √2 sin βx of a pinned-pinned link.
+            #[inline]
+            fn pinned_pinned(beta: f64, x: f64) -> f64 {
+                let (s, _) = sin_cos(beta * x);
+                core::f64::consts::SQRT_2 * s
+            }
+        }
+    });
+    let exp = exp_tokens();
+    let clamped = clamped.then(|| {
+        quote! {
+            /// φ(x) = cosh βx − cos βx − σ(sinh βx − sin βx) of a clamped-free link, evaluated as
+            /// ½(1 − σ)e^{βx} + ½(1 + σ)e^{−βx} − cos βx + σ sin βx: cosh βx − σ sinh βx
+            /// without the cancellation of its two large terms.
+            #[inline]
+            fn clamped_free(beta: f64, sigma: f64, one_minus_sigma: f64, x: f64) -> f64 {
+                let bx = beta * x;
+                let (s, c) = sin_cos(bx);
+                let e = exp(bx);
+                let growing = 0.5 * one_minus_sigma * e;
+                let decaying = 0.5 * (1.0 + sigma) / e;
+                growing + decaying - c + sigma * s
+            }
+
+            #exp
+        }
+    });
+    quote! {
+        #[doc = #doc]
+        pub fn mode_shape(mode: usize, x: f64) -> f64 {
+            #body
+        }
+
+        #pinned
+        #clamped
+    }
+}
+
+/// A core-only `exp` for the cantilever shapes (std's `f64::exp` is not in core): fdlibm's
+/// e_exp.c (FreeBSD) without its overflow and subnormal branches: x = k ln 2 + r with ln 2 in
+/// two parts, |r| ≤ ½ ln 2, its rational approximation of e^r, and 2^k set in the exponent
+/// bits, so within 1 ulp of libm where 2^k is a normal number.
+fn exp_tokens() -> TokenStream {
+    quote! {
+        /// Largest |x| for which [`exp`] is accurate (beyond it 2^k leaves the normal numbers).
+        pub const EXP_MAX_ABS: f64 = 700.0;
+
+        /// `e^x` without std or libm, within 1 ulp of libm for |x| ≤ [`EXP_MAX_ABS`].
+        #[inline]
+        pub fn exp(x: f64) -> f64 {
+            const INV_LN2: f64 = 1.442_695_040_888_963_4;
+            const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+            const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+            const ROUND: f64 = 6_755_399_441_055_744.0;
+            const P1: f64 = 1.666_666_666_666_660_2e-1;
+            const P2: f64 = -2.777_777_777_701_559_3e-3;
+            const P3: f64 = 6.613_756_321_437_934e-5;
+            const P4: f64 = -1.653_390_220_546_525_2e-6;
+            const P5: f64 = 4.138_136_797_057_238_5e-8;
+            let k = (x * INV_LN2 + ROUND) - ROUND;
+            let hi = x - k * LN2_HI;
+            let lo = k * LN2_LO;
+            let r = hi - lo;
+            let z = r * r;
+            let c = r - z * (P1 + z * (P2 + z * (P3 + z * (P4 + z * P5))));
+            let y = 1.0 - ((lo - r * c / (2.0 - c)) - hi);
+            let scale = f64::from_bits(((k as i64 + 1023) as u64) << 52);
+            y * scale
         }
     }
 }
@@ -845,6 +982,11 @@ fn modal_constants(d: &Dynamics) -> TokenStream {
                     "SIGMA",
                     m.sigma,
                     "cantilever shape coefficient σ (0 for pinned-pinned)",
+                ),
+                (
+                    "ONE_MINUS_SIGMA",
+                    m.one_minus_sigma,
+                    "1 − σ, computed without cancellation (1 for pinned-pinned)",
                 ),
                 ("TIP", m.tip, "tip deflection φ(l)"),
                 ("INTEGRAL", m.integral, "∫₀ˡ φ dx (m)"),

@@ -7,9 +7,10 @@ use std::fmt::Write as _;
 /// Names of the listing's sections, in order (see [`sections`]).
 pub const SECTIONS: [&str; 6] = ["constants", "M0", "Cm", "H0", "CH", "payload"];
 
-/// The listing in sections: `constants` (coordinates, stiffness, modal constants), then every
-/// nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`, one per line,
-/// and `payload`: the payload point `rp` and every nonzero entry of its Jacobian `Jp`.
+/// The listing in sections: `constants` (coordinates, stiffness, modal constants, link lengths),
+/// then every nonzero entry of `M0`, `Cm` (upper triangle; both are symmetric), `H0` and `CH`,
+/// one per line, and `payload`: the payload point `rp` and every nonzero entry of its Jacobian
+/// `Jp`.
 pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
     let mut constants = String::new();
     let _ = writeln!(constants, "coordinates: {}", d.names.join(", "));
@@ -32,6 +33,23 @@ pub fn sections(d: &Dynamics) -> Vec<(&'static str, String)> {
                 fmt_num(m.first_moment),
                 fmt_num(m.stiffness)
             );
+        }
+    }
+    // The mode shapes' remaining inputs (`mode_shape`): each link's length and, where σ is
+    // not 0, the 1 − σ of its growing exponential.
+    let lengths: Vec<String> = d.link_modes.iter().map(|lm| fmt_num(lm.length)).collect();
+    let _ = writeln!(constants, "link lengths: {}", lengths.join(", "));
+    for (i, lm) in d.link_modes.iter().enumerate() {
+        for (j, m) in lm.modes.iter().enumerate() {
+            if m.sigma != 0.0 {
+                let _ = writeln!(
+                    constants,
+                    "link {} mode {}: one_minus_sigma = {}",
+                    i + 1,
+                    j + 1,
+                    fmt_num(m.one_minus_sigma)
+                );
+            }
         }
     }
     let mut out = vec![(SECTIONS[0], constants)];

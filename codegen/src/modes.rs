@@ -43,6 +43,9 @@ pub struct Mode {
     pub beta: f64,
     /// Cantilever shape coefficient σ (zero for pinned-pinned).
     pub sigma: f64,
+    /// `1 − σ`, computed without cancellation (σ → 1 as βl grows); 1 for pinned-pinned. The
+    /// emitted `mode_shape` uses it for the growing exponential of the cantilever shape.
+    pub one_minus_sigma: f64,
     /// `φ(l)`, the tip deflection per unit modal coordinate (exactly 0 for pinned-pinned).
     pub tip: f64,
     /// `∫₀ˡ φ dx`.
@@ -71,11 +74,11 @@ impl LinkModes {
         let quad = GaussLegendre::new(24);
         let modes = (1..=link.modes)
             .map(|j| {
-                let (beta, sigma) = match link.boundary {
-                    Boundary::PinnedPinned => (j as f64 * std::f64::consts::PI / l, 0.0),
+                let (beta, sigma, one_minus_sigma) = match link.boundary {
+                    Boundary::PinnedPinned => (j as f64 * std::f64::consts::PI / l, 0.0, 1.0),
                     Boundary::ClampedFree => {
                         let bl = cantilever_eigenvalue(j);
-                        (bl / l, cantilever_sigma(bl))
+                        (bl / l, cantilever_sigma(bl), self::one_minus_sigma(bl))
                     }
                     Boundary::Rigid => unreachable!("rigid links have no modes"),
                 };
@@ -106,6 +109,7 @@ impl LinkModes {
                 Mode {
                     beta,
                     sigma,
+                    one_minus_sigma,
                     tip,
                     integral,
                     first_moment,
@@ -132,8 +136,9 @@ pub fn cantilever_sigma(bl: f64) -> f64 {
     1.0 - one_minus_sigma(bl)
 }
 
-/// `1 − σ`, computed without cancellation.
-fn one_minus_sigma(bl: f64) -> f64 {
+/// `1 − σ = (sin βl − cos βl − e^{−βl})/(sinh βl + sin βl)`, free of the cancellation of
+/// `1 − σ` itself (sinh βl − cosh βl = −e^{−βl}).
+pub fn one_minus_sigma(bl: f64) -> f64 {
     (-(-bl).exp() + bl.sin() - bl.cos()) / (bl.sinh() + bl.sin())
 }
 
@@ -195,6 +200,7 @@ mod tests {
         let lm = LinkModes::new(&link(Boundary::PinnedPinned, 3));
         let l: f64 = 2.5;
         for (j, m) in lm.modes.iter().enumerate() {
+            assert_eq!((m.sigma, m.one_minus_sigma), (0.0, 1.0));
             let jp = (j + 1) as f64 * std::f64::consts::PI;
             let int = std::f64::consts::SQRT_2 * l * (1.0 - jp.cos()) / jp;
             let mom = std::f64::consts::SQRT_2 * -l * l * jp.cos() / jp;
@@ -217,6 +223,8 @@ mod tests {
             );
             // ∫φ = 2σ/β for the cantilever mode.
             assert!((m.integral - 2.0 * m.sigma / m.beta).abs() < 1e-12);
+            // 1 − σ, to the rounding of σ itself (σ is computed from it).
+            assert!((m.one_minus_sigma - (1.0 - m.sigma)).abs() < 1e-15);
         }
     }
 }

@@ -16,6 +16,12 @@ pub const MODES: usize = 6;
 /// Modal coordinates of each link, from the base outwards.
 pub const MODES_PER_LINK: [usize; LINKS] = [2, 1, 3];
 
+/// Link lengths l (m), from the base outwards: the range 0 ≤ x ≤ l of [`mode_shape`].
+pub const LINK_LENGTHS: [f64; LINKS] = parameters::LENGTH;
+
+/// Link of each modal coordinate (0-based), in ζ order: `ζ[MODE_START + k]` deflects link `MODE_LINK[k]`.
+pub const MODE_LINK: [usize; MODES] = [0, 0, 1, 2, 2, 2];
+
 /// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
 pub const BASE_COORDINATES: usize = 3;
 
@@ -3351,12 +3357,108 @@ pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]
     jp[1][11] = t10;
 }
 
+/// Mode shape φ of modal coordinate `mode` (0-based among the [`MODES`], ζ order: `ζ[MODE_START + mode]`) at `x` (m) from the root of its link [`MODE_LINK`], 0 ≤ x ≤ l ([`LINK_LENGTHS`]): the Euler–Bernoulli eigenfunction of the derivation, normalised to ∫₀ˡ φ² dx = l (docs/model.md §1.4), so the link deflects by u(x) = Σ φ(x) q over its modes. A `mode` ≥ [`MODES`] has no shape and gives 0.0.
+pub fn mode_shape(mode: usize, x: f64) -> f64 {
+    match mode {
+        0 => {
+            clamped_free(
+                modal::LINK1_MODE1_BETA,
+                modal::LINK1_MODE1_SIGMA,
+                modal::LINK1_MODE1_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        1 => {
+            clamped_free(
+                modal::LINK1_MODE2_BETA,
+                modal::LINK1_MODE2_SIGMA,
+                modal::LINK1_MODE2_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        2 => pinned_pinned(modal::LINK2_MODE1_BETA, x),
+        3 => {
+            clamped_free(
+                modal::LINK3_MODE1_BETA,
+                modal::LINK3_MODE1_SIGMA,
+                modal::LINK3_MODE1_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        4 => {
+            clamped_free(
+                modal::LINK3_MODE2_BETA,
+                modal::LINK3_MODE2_SIGMA,
+                modal::LINK3_MODE2_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        5 => {
+            clamped_free(
+                modal::LINK3_MODE3_BETA,
+                modal::LINK3_MODE3_SIGMA,
+                modal::LINK3_MODE3_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        _ => 0.0,
+    }
+}
+
+/// φ(x) = √2 sin βx of a pinned-pinned link.
+#[inline]
+fn pinned_pinned(beta: f64, x: f64) -> f64 {
+    let (s, _) = sin_cos(beta * x);
+    core::f64::consts::SQRT_2 * s
+}
+
+/// φ(x) = cosh βx − cos βx − σ(sinh βx − sin βx) of a clamped-free link, evaluated as
+/// ½(1 − σ)e^{βx} + ½(1 + σ)e^{−βx} − cos βx + σ sin βx: cosh βx − σ sinh βx
+/// without the cancellation of its two large terms.
+#[inline]
+fn clamped_free(beta: f64, sigma: f64, one_minus_sigma: f64, x: f64) -> f64 {
+    let bx = beta * x;
+    let (s, c) = sin_cos(bx);
+    let e = exp(bx);
+    let growing = 0.5 * one_minus_sigma * e;
+    let decaying = 0.5 * (1.0 + sigma) / e;
+    growing + decaying - c + sigma * s
+}
+
+/// Largest |x| for which [`exp`] is accurate (beyond it 2^k leaves the normal numbers).
+pub const EXP_MAX_ABS: f64 = 700.0;
+
+/// `e^x` without std or libm, within 1 ulp of libm for |x| ≤ [`EXP_MAX_ABS`].
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    const INV_LN2: f64 = 1.442_695_040_888_963_4;
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const P1: f64 = 1.666_666_666_666_660_2e-1;
+    const P2: f64 = -2.777_777_777_701_559_3e-3;
+    const P3: f64 = 6.613_756_321_437_934e-5;
+    const P4: f64 = -1.653_390_220_546_525_2e-6;
+    const P5: f64 = 4.138_136_797_057_238_5e-8;
+    let k = (x * INV_LN2 + ROUND) - ROUND;
+    let hi = x - k * LN2_HI;
+    let lo = k * LN2_LO;
+    let r = hi - lo;
+    let z = r * r;
+    let c = r - z * (P1 + z * (P2 + z * (P3 + z * (P4 + z * P5))));
+    let y = 1.0 - ((lo - r * c / (2.0 - c)) - hi);
+    let scale = f64::from_bits(((k as i64 + 1023) as u64) << 52);
+    y * scale
+}
+
 /// Modal constants computed at generation time (∫φ² = l for every mode).
 pub mod modal {
     /// Link 1, mode 1: wavenumber β (1/m).
     pub const LINK1_MODE1_BETA: f64 = 1.2500693791413073;
     /// Link 1, mode 1: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK1_MODE1_SIGMA: f64 = 0.7340955137589127;
+    /// Link 1, mode 1: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK1_MODE1_ONE_MINUS_SIGMA: f64 = 0.26590448624108726;
     /// Link 1, mode 1: tip deflection φ(l).
     pub const LINK1_MODE1_TIP: f64 = 2.0;
     /// Link 1, mode 1: ∫₀ˡ φ dx (m).
@@ -3369,6 +3471,8 @@ pub mod modal {
     pub const LINK1_MODE2_BETA: f64 = 3.12939408864945;
     /// Link 1, mode 2: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK1_MODE2_SIGMA: f64 = 1.0184673187592195;
+    /// Link 1, mode 2: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK1_MODE2_ONE_MINUS_SIGMA: f64 = -0.018467318759219403;
     /// Link 1, mode 2: tip deflection φ(l).
     pub const LINK1_MODE2_TIP: f64 = -2.0;
     /// Link 1, mode 2: ∫₀ˡ φ dx (m).
@@ -3381,6 +3485,8 @@ pub mod modal {
     pub const LINK2_MODE1_BETA: f64 = 2.6179938779914944;
     /// Link 2, mode 1: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK2_MODE1_SIGMA: f64 = 0.0;
+    /// Link 2, mode 1: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK2_MODE1_ONE_MINUS_SIGMA: f64 = 1.0;
     /// Link 2, mode 1: tip deflection φ(l).
     pub const LINK2_MODE1_TIP: f64 = 0.0;
     /// Link 2, mode 1: ∫₀ˡ φ dx (m).
@@ -3393,6 +3499,8 @@ pub mod modal {
     pub const LINK3_MODE1_BETA: f64 = 1.8751040687119611;
     /// Link 3, mode 1: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK3_MODE1_SIGMA: f64 = 0.7340955137589127;
+    /// Link 3, mode 1: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK3_MODE1_ONE_MINUS_SIGMA: f64 = 0.26590448624108726;
     /// Link 3, mode 1: tip deflection φ(l).
     pub const LINK3_MODE1_TIP: f64 = 2.0;
     /// Link 3, mode 1: ∫₀ˡ φ dx (m).
@@ -3405,6 +3513,8 @@ pub mod modal {
     pub const LINK3_MODE2_BETA: f64 = 4.694091132974175;
     /// Link 3, mode 2: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK3_MODE2_SIGMA: f64 = 1.0184673187592195;
+    /// Link 3, mode 2: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK3_MODE2_ONE_MINUS_SIGMA: f64 = -0.018467318759219403;
     /// Link 3, mode 2: tip deflection φ(l).
     pub const LINK3_MODE2_TIP: f64 = -2.0;
     /// Link 3, mode 2: ∫₀ˡ φ dx (m).
@@ -3417,6 +3527,8 @@ pub mod modal {
     pub const LINK3_MODE3_BETA: f64 = 7.854757438237613;
     /// Link 3, mode 3: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK3_MODE3_SIGMA: f64 = 0.9992244965174283;
+    /// Link 3, mode 3: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK3_MODE3_ONE_MINUS_SIGMA: f64 = 0.0007755034825717128;
     /// Link 3, mode 3: tip deflection φ(l).
     pub const LINK3_MODE3_TIP: f64 = 2.0;
     /// Link 3, mode 3: ∫₀ˡ φ dx (m).

@@ -16,6 +16,12 @@ pub const MODES: usize = 2;
 /// Modal coordinates of each link, from the base outwards.
 pub const MODES_PER_LINK: [usize; LINKS] = [2];
 
+/// Link lengths l (m), from the base outwards: the range 0 ≤ x ≤ l of [`mode_shape`].
+pub const LINK_LENGTHS: [f64; LINKS] = parameters::LENGTH;
+
+/// Link of each modal coordinate (0-based), in ζ order: `ζ[MODE_START + k]` deflects link `MODE_LINK[k]`.
+pub const MODE_LINK: [usize; MODES] = [0, 0];
+
 /// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
 pub const BASE_COORDINATES: usize = 3;
 
@@ -689,12 +695,76 @@ pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]
     jp[1][5] = -2.0 * t2;
 }
 
+/// Mode shape φ of modal coordinate `mode` (0-based among the [`MODES`], ζ order: `ζ[MODE_START + mode]`) at `x` (m) from the root of its link [`MODE_LINK`], 0 ≤ x ≤ l ([`LINK_LENGTHS`]): the Euler–Bernoulli eigenfunction of the derivation, normalised to ∫₀ˡ φ² dx = l (docs/model.md §1.4), so the link deflects by u(x) = Σ φ(x) q over its modes. A `mode` ≥ [`MODES`] has no shape and gives 0.0.
+pub fn mode_shape(mode: usize, x: f64) -> f64 {
+    match mode {
+        0 => {
+            clamped_free(
+                modal::LINK1_MODE1_BETA,
+                modal::LINK1_MODE1_SIGMA,
+                modal::LINK1_MODE1_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        1 => {
+            clamped_free(
+                modal::LINK1_MODE2_BETA,
+                modal::LINK1_MODE2_SIGMA,
+                modal::LINK1_MODE2_ONE_MINUS_SIGMA,
+                x,
+            )
+        }
+        _ => 0.0,
+    }
+}
+
+/// φ(x) = cosh βx − cos βx − σ(sinh βx − sin βx) of a clamped-free link, evaluated as
+/// ½(1 − σ)e^{βx} + ½(1 + σ)e^{−βx} − cos βx + σ sin βx: cosh βx − σ sinh βx
+/// without the cancellation of its two large terms.
+#[inline]
+fn clamped_free(beta: f64, sigma: f64, one_minus_sigma: f64, x: f64) -> f64 {
+    let bx = beta * x;
+    let (s, c) = sin_cos(bx);
+    let e = exp(bx);
+    let growing = 0.5 * one_minus_sigma * e;
+    let decaying = 0.5 * (1.0 + sigma) / e;
+    growing + decaying - c + sigma * s
+}
+
+/// Largest |x| for which [`exp`] is accurate (beyond it 2^k leaves the normal numbers).
+pub const EXP_MAX_ABS: f64 = 700.0;
+
+/// `e^x` without std or libm, within 1 ulp of libm for |x| ≤ [`EXP_MAX_ABS`].
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    const INV_LN2: f64 = 1.442_695_040_888_963_4;
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    const ROUND: f64 = 6_755_399_441_055_744.0;
+    const P1: f64 = 1.666_666_666_666_660_2e-1;
+    const P2: f64 = -2.777_777_777_701_559_3e-3;
+    const P3: f64 = 6.613_756_321_437_934e-5;
+    const P4: f64 = -1.653_390_220_546_525_2e-6;
+    const P5: f64 = 4.138_136_797_057_238_5e-8;
+    let k = (x * INV_LN2 + ROUND) - ROUND;
+    let hi = x - k * LN2_HI;
+    let lo = k * LN2_LO;
+    let r = hi - lo;
+    let z = r * r;
+    let c = r - z * (P1 + z * (P2 + z * (P3 + z * (P4 + z * P5))));
+    let y = 1.0 - ((lo - r * c / (2.0 - c)) - hi);
+    let scale = f64::from_bits(((k as i64 + 1023) as u64) << 52);
+    y * scale
+}
+
 /// Modal constants computed at generation time (∫φ² = l for every mode).
 pub mod modal {
     /// Link 1, mode 1: wavenumber β (1/m).
     pub const LINK1_MODE1_BETA: f64 = 1.2500693791413073;
     /// Link 1, mode 1: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK1_MODE1_SIGMA: f64 = 0.7340955137589127;
+    /// Link 1, mode 1: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK1_MODE1_ONE_MINUS_SIGMA: f64 = 0.26590448624108726;
     /// Link 1, mode 1: tip deflection φ(l).
     pub const LINK1_MODE1_TIP: f64 = 2.0;
     /// Link 1, mode 1: ∫₀ˡ φ dx (m).
@@ -707,6 +777,8 @@ pub mod modal {
     pub const LINK1_MODE2_BETA: f64 = 3.12939408864945;
     /// Link 1, mode 2: cantilever shape coefficient σ (0 for pinned-pinned).
     pub const LINK1_MODE2_SIGMA: f64 = 1.0184673187592195;
+    /// Link 1, mode 2: 1 − σ, computed without cancellation (1 for pinned-pinned).
+    pub const LINK1_MODE2_ONE_MINUS_SIGMA: f64 = -0.018467318759219403;
     /// Link 1, mode 2: tip deflection φ(l).
     pub const LINK1_MODE2_TIP: f64 = -2.0;
     /// Link 1, mode 2: ∫₀ˡ φ dx (m).

@@ -16,6 +16,12 @@ pub const MODES: usize = 0;
 /// Modal coordinates of each link, from the base outwards.
 pub const MODES_PER_LINK: [usize; LINKS] = [0, 0];
 
+/// Link lengths l (m), from the base outwards: the range 0 ≤ x ≤ l of [`mode_shape`].
+pub const LINK_LENGTHS: [f64; LINKS] = parameters::LENGTH;
+
+/// Link of each modal coordinate (0-based), in ζ order: `ζ[MODE_START + k]` deflects link `MODE_LINK[k]`.
+pub const MODE_LINK: [usize; MODES] = [];
+
 /// Base coordinates at the start of ζ: 3 (x0, y0, θ0) for a free-floating base, 0 for a fixed one.
 pub const BASE_COORDINATES: usize = 3;
 
@@ -565,6 +571,12 @@ pub fn payload_jacobian(zeta: &[f64; DOF], trig: &Trig, jp: &mut [[f64; DOF]; 2]
     jp[1][2] = t5 + (c0 * 2.0);
     jp[1][3] = t5;
     jp[1][4] = t3;
+}
+
+/// Mode shape φ of modal coordinate `mode` (0-based among the [`MODES`], ζ order: `ζ[MODE_START + mode]`) at `x` (m) from the root of its link [`MODE_LINK`], 0 ≤ x ≤ l ([`LINK_LENGTHS`]): the Euler–Bernoulli eigenfunction of the derivation, normalised to ∫₀ˡ φ² dx = l (docs/model.md §1.4), so the link deflects by u(x) = Σ φ(x) q over its modes. A `mode` ≥ [`MODES`] has no shape and gives 0.0. This model has no modes: always 0.0.
+pub fn mode_shape(mode: usize, x: f64) -> f64 {
+    let _ = (mode, x);
+    0.0
 }
 
 /// Modal constants computed at generation time (∫φ² = l for every mode).

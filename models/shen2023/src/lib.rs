@@ -5,6 +5,7 @@
 //! Coordinates ζ = [x0, y0, theta0, theta1, theta2, q11, q12, q21, q22].
 //! The payload mass m enters linearly: M = M0 + m·Cm, H = H0 + m·CH.
 //! The payload point rp(ζ) and its Jacobian Jp = ∂rp/∂ζ give Cm = Jpᵀ Jp.
+//! Link i deflects by u(x) = Σj φij(x) qij: `mode_shape` gives each φ.
 #![no_std]
 
 // Formatted by prettyplease at generation time, not by rustfmt.
