@@ -49,6 +49,8 @@ macro_rules! generated_model {
             const JOINTS: usize = $krate::JOINTS;
             const MODES: usize = $krate::MODES;
             const MODES_PER_LINK: &'static [usize] = &$krate::MODES_PER_LINK;
+            const LINK_LENGTHS: &'static [f64] = &$krate::LINK_LENGTHS;
+            const MODE_LINK: &'static [usize] = &$krate::MODE_LINK;
             const MAX_PAYLOAD: f64 = $krate::MAX_PAYLOAD;
             type Trig = $krate::Trig;
 
@@ -105,6 +107,10 @@ macro_rules! generated_model {
                 jp: &mut [[f64; $krate::DOF]; 2],
             ) {
                 $krate::payload_jacobian(zeta, trig, jp)
+            }
+            #[inline]
+            fn mode_shape(mode: usize, x: f64) -> f64 {
+                $krate::mode_shape(mode, x)
             }
         }
 

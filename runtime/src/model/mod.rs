@@ -3,8 +3,9 @@
 
 pub mod evaluation;
 
-/// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass, and
-/// the payload point with its Jacobian (Cm = J_pᵀ J_p, docs/model.md §2).
+/// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass, the
+/// payload point with its Jacobian (Cm = J_pᵀ J_p, docs/model.md §2), and the mode shapes that
+/// turn modal coordinates into link deflection.
 ///
 /// Implemented for each checked-in model by [`generated_model!`](crate::generated_model);
 /// a user's own generated crate gets the same with one macro line.
@@ -25,6 +26,10 @@ pub trait GeneratedModel<const N: usize> {
     const MODES: usize;
     /// Modal coordinates of each link, in link order.
     const MODES_PER_LINK: &'static [usize];
+    /// Link lengths l (m), in link order.
+    const LINK_LENGTHS: &'static [f64];
+    /// Link (0-based) of each modal coordinate, in ζ order (`MODES` entries).
+    const MODE_LINK: &'static [usize];
     /// Largest payload mass the model file allows (kg); infinite when it sets none.
     const MAX_PAYLOAD: f64;
     /// Sines and cosines of the joint angles, computed once per state.
@@ -66,6 +71,10 @@ pub trait GeneratedModel<const N: usize> {
     fn payload_position(zeta: &[f64; N], trig: &Self::Trig) -> [f64; 2];
     /// J_p = ∂r_p/∂ζ, `jp[axis][coordinate]`.
     fn payload_jacobian(zeta: &[f64; N], trig: &Self::Trig, jp: &mut [[f64; N]; 2]);
+    /// φ of modal coordinate `mode` (0-based among the modes, ζ order) at `x` (m) from the
+    /// root of its link `MODE_LINK[mode]`, 0 ≤ x ≤ l, normalised to ∫₀ˡ φ² dx = l
+    /// (docs/model.md §1.4); 0.0 for `mode ≥ MODES`. The link deflects by u(x) = Σ φ(x) q.
+    fn mode_shape(mode: usize, x: f64) -> f64;
 }
 
 /// The dimensions of a model, as the runtime needs them.
@@ -81,6 +90,8 @@ pub struct Shape {
     pub modes: usize,
     /// Modal coordinates per link.
     pub modes_per_link: &'static [usize],
+    /// Link lengths (m).
+    pub link_lengths: &'static [f64],
     /// Free-floating base.
     pub free_floating: bool,
     /// Largest payload mass the model file allows (kg); infinite when it sets none.
@@ -96,6 +107,7 @@ impl Shape {
             joints: M::JOINTS,
             modes: M::MODES,
             modes_per_link: M::MODES_PER_LINK,
+            link_lengths: M::LINK_LENGTHS,
             free_floating: M::FREE_FLOATING,
             max_payload: M::MAX_PAYLOAD,
         }
