@@ -86,6 +86,35 @@ pub fn cantilever_root(j: usize) -> f64 {
     }
 }
 
+/// Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1], by Newton's method on
+/// the three-term recurrence of the Legendre polynomials (independent of the generator's own
+/// rule in `flexarm_codegen::quadrature`).
+pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+    let mut rule = Vec::with_capacity(n);
+    for i in 1..=n {
+        let mut x = (std::f64::consts::PI * (i as f64 - 0.25) / (n as f64 + 0.5)).cos();
+        let mut dp = 0.0;
+        for _ in 0..100 {
+            // p1 = P_n(x), p0 = P_{n−1}(x).
+            let (mut p0, mut p1) = (1.0, x);
+            for k in 2..=n {
+                let k = k as f64;
+                let p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+            let dx = p1 / dp;
+            x -= dx;
+            if dx.abs() < 1e-16 {
+                break;
+            }
+        }
+        rule.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
+    }
+    rule
+}
+
 /// A seeded generator, so failures reproduce.
 pub fn rng(seed: u64) -> ChaCha8Rng {
     rand::SeedableRng::seed_from_u64(seed)

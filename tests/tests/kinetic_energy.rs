@@ -19,10 +19,11 @@
 //!
 //! Why it is independent of the generator: nothing here calls into `flexarm_codegen` except
 //! the model-file parser. The clamped-free frequency roots (bisection on
-//! `cos x + 1/cosh x = 0`), the mode shapes (in a cancellation-free exponential form), the
-//! Gauss–Legendre nodes and weights (Newton on the Legendre recurrence, composite rule) and
-//! the point velocities (differentiated by hand: `d/dt R(α)v = α̇ J R(α) v + R(α) v̇`, with
-//! `J` the rotation by +π/2) are all written out below. No modal integral is precomputed:
+//! `cos x + 1/cosh x = 0`) and the Gauss–Legendre nodes and weights (Newton on the Legendre
+//! recurrence) are the test fixtures' own (`flexarm_tests`); the mode shapes (in a
+//! cancellation-free exponential form), the composite rule and the point velocities
+//! (differentiated by hand: `d/dt R(α)v = α̇ J R(α) v + R(α) v̇`, with `J` the rotation by
+//! +π/2) are all written out below. No modal integral is precomputed:
 //! the energy density `ρ|ṙ(x)|²` is integrated directly at each state, so any error in the
 //! generator's symbolic derivation, its modal constants or its coordinate ordering shows up
 //! as an energy mismatch.
@@ -31,7 +32,8 @@ use approx::{abs_diff_eq, relative_eq};
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{BaseKind, Boundary, Model};
 use flexarm_tests::{
-    cantilever_root, for_every_model, mass_matrix, model_file, random_state, rng, ModelCheck,
+    cantilever_root, for_every_model, gauss_legendre, mass_matrix, model_file, random_state, rng,
+    ModelCheck,
 };
 use std::f64::consts::PI;
 
@@ -75,34 +77,6 @@ fn perp(v: V2) -> V2 {
 
 // ---------------------------------------------------------------------------------------
 // Gauss–Legendre quadrature.
-
-/// Nodes and weights of the n-point Gauss–Legendre rule on [−1, 1], by Newton's method on
-/// the three-term recurrence of the Legendre polynomials.
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    let mut rule = Vec::with_capacity(n);
-    for i in 1..=n {
-        let mut x = (PI * (i as f64 - 0.25) / (n as f64 + 0.5)).cos();
-        let mut dp = 0.0;
-        for _ in 0..100 {
-            // p1 = P_n(x), p0 = P_{n−1}(x).
-            let (mut p0, mut p1) = (1.0, x);
-            for k in 2..=n {
-                let k = k as f64;
-                let p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
-            dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-            let dx = p1 / dp;
-            x -= dx;
-            if dx.abs() < 1e-16 {
-                break;
-            }
-        }
-        rule.push((x, 2.0 / ((1.0 - x * x) * dp * dp)));
-    }
-    rule
-}
 
 /// Composite rule on [0, l]: `(x, w)` pairs.
 fn composite_rule(l: f64) -> Vec<(f64, f64)> {
