@@ -374,7 +374,7 @@ fn main() -> ExitCode {
 }
 
 /// The first non-finite matrix entry of an evaluation, with the argument that caused it:
-/// M0, Cm, r_p, J_p depend on ζ only, H0, CH on ζ and ζ̇.
+/// M0, Cm, r_p, J_p and the link deflections depend on ζ only, H0, CH on ζ and ζ̇.
 fn overflow(ev: &Evaluation) -> Option<(&'static str, String)> {
     let matrices = [
         ("M0", &ev.m0, "--zeta"),
@@ -400,7 +400,15 @@ fn overflow(ev: &Evaluation) -> Option<(&'static str, String)> {
         }
     }
     let rp = &ev.payload_position;
-    rp.iter()
-        .position(|x| !x.is_finite())
-        .map(|i| ("--zeta", format!("payload_position[{i}] = {}", rp[i])))
+    if let Some(i) = rp.iter().position(|x| !x.is_finite()) {
+        return Some(("--zeta", format!("payload_position[{i}] = {}", rp[i])));
+    }
+    let peaks = &ev.link_deflection;
+    peaks
+        .iter()
+        .position(|p| !(p.deflection.is_finite() && p.x.is_finite()))
+        .map(|i| {
+            let what = format!("link_deflection[{i}].deflection = {}", peaks[i].deflection);
+            ("--zeta", what)
+        })
 }

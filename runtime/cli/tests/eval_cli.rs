@@ -1,6 +1,7 @@
 //! `flexarm eval`: stable JSON keys and shapes, values equal to the library's, and clear
 //! errors with exit code 2 for bad arguments.
 
+use flexarm::dynamics::deflection::{LinkDeflection, LinkPeak};
 use flexarm::GeneratedModel;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use std::process::{Command, Output};
@@ -88,6 +89,24 @@ fn paper_model_json() {
         (jp[0][0], jp[0][1], jp[1][0], jp[1][1]),
         (1.0, 0.0, 0.0, 1.0)
     );
+    // The link lengths and each flexible link's peak deflection, exact as well.
+    let got: Vec<f64> = serde_json::from_value(json["link_lengths"].clone()).expect("link_lengths");
+    assert_eq!(got, [2.0, 2.5], "link_lengths");
+    let table = LinkDeflection::new::<Shen2023, { paper::DOF }>();
+    let mut want = vec![LinkPeak::default(); table.flexible_links()];
+    table.peaks(&zeta[paper::MODE_START..], &mut want);
+    let got = json["link_deflection"].as_array().expect("link_deflection");
+    assert_eq!(got.len(), 2, "both links are flexible");
+    for (g, w) in got.iter().zip(&want) {
+        let field = |k: &str| g[k].as_f64().unwrap_or_else(|| panic!("{k} in {g}"));
+        assert_eq!(g["link"].as_u64(), Some(w.link as u64), "{g}");
+        assert_eq!(
+            (field("deflection"), field("x"), field("ratio")),
+            (w.deflection, w.x, w.ratio),
+            "{g}"
+        );
+    }
+    assert!(want.iter().all(|p| p.deflection != 0.0), "{want:?}");
 }
 
 #[test]

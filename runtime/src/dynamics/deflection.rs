@@ -37,12 +37,13 @@
 //! 6.1·10⁻⁵ at 2π). `tests/tests/deflection.rs` asserts both sides against a dense scan.
 
 use crate::model::GeneratedModel;
+use serde::Serialize;
 
 /// Stations per link, root to tip inclusive (see the module documentation for the error).
 pub const STATIONS: usize = 65;
 
 /// The largest deflection of one flexible link.
-#[derive(Copy, Clone, Debug, Default, PartialEq)]
+#[derive(Copy, Clone, Debug, Default, PartialEq, Serialize)]
 pub struct LinkPeak {
     /// The link (0-based, in link order).
     pub link: usize,

@@ -1,7 +1,8 @@
-//! The generated matrices and the payload point at one state (`flexarm eval`), for
-//! cross-checks against other derivations.
+//! The generated matrices, the payload point and the links' peak deflections at one state
+//! (`flexarm eval`), for cross-checks against other derivations.
 
 use super::GeneratedModel;
+use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
 use serde::Serialize;
 
 /// The matrices at one state. Key names are a stable interface.
@@ -34,6 +35,10 @@ pub struct Evaluation {
     pub payload_position: Vec<f64>,
     /// Its Jacobian J_p = ∂r_p/∂ζ, two rows (x, y) of one entry per coordinate.
     pub payload_jacobian: Vec<Vec<f64>>,
+    /// Link lengths l (m), in link order.
+    pub link_lengths: Vec<f64>,
+    /// The largest deflection of each flexible link at ζ, in link order (docs/model.md §1.6).
+    pub link_deflection: Vec<LinkPeak>,
     /// The payload mass M and H are evaluated at, when asked.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub payload: Option<f64>,
@@ -113,8 +118,8 @@ fn at_payload<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> V
         .collect()
 }
 
-/// Evaluates M0, Cm, H0, CH, K, r_p and J_p of model `M` at (ζ, ζ̇), and M, H at `payload` if
-/// given.
+/// Evaluates M0, Cm, H0, CH, K, r_p, J_p and the links' peak deflections of model `M` at
+/// (ζ, ζ̇), and M, H at `payload` if given.
 pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
     zeta: &[f64],
     zeta_dot: &[f64],
@@ -137,6 +142,9 @@ pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
     let rp = M::payload_position(&z, &trig);
     let mut jp = [[0.0; N]; 2];
     M::payload_jacobian(&z, &trig, &mut jp);
+    let deflection = LinkDeflection::new::<M, N>();
+    let mut peaks = vec![LinkPeak::default(); deflection.flexible_links()];
+    deflection.peaks(&z[M::BASE + M::JOINTS..], &mut peaks);
     Ok(Evaluation {
         model: M::NAME,
         coordinates: M::COORDINATES.to_vec(),
@@ -149,6 +157,8 @@ pub fn evaluate<M: GeneratedModel<N>, const N: usize>(
         k: rows(&k),
         payload_position: rp.to_vec(),
         payload_jacobian: jp.iter().map(|r| r.to_vec()).collect(),
+        link_lengths: M::LINK_LENGTHS.to_vec(),
+        link_deflection: peaks,
         payload,
         m: payload.map(|p| at_payload(&m0, &cm, p)),
         h: payload.map(|p| at_payload(&h0, &ch, p)),
