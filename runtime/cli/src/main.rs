@@ -249,7 +249,7 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
 }
 
 fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
-    const PROFILES: [&str; 3] = ["paper", "improved", "capture"];
+    const PROFILES: [&str; 4] = ["paper", "improved", "capture", "stiffness"];
     if let Some(d) = duration {
         if !(d.is_finite() && d > 0.0) {
             eprintln!("error: --duration: must be a time in s > 0, got {d}");

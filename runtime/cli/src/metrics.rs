@@ -2,7 +2,9 @@
 //! typed trajectory (any joint count; the paper's model has two), and the figures of each
 //! payload event of a run (the capture profile).
 
+use flexarm::control::design::Design;
 use flexarm::sim::output::{Summary, Trajectory};
+use flexarm::sim::vibration::Vibration;
 use serde::Serialize;
 
 /// Tolerance of "settled": |e| ≤ 0.01 rad (tracking).
@@ -34,6 +36,15 @@ pub struct RunMetrics {
     /// Per payload event, what followed it (runs with `[[events]]` only).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub events: Vec<EventMetrics>,
+    /// Deflection, payload error, residual vibration, torque rate, validity (from summary.json).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub vibration: Option<Vibration>,
+    /// False when the run has no estimator (its mass settling is not applicable).
+    #[serde(skip)]
+    pub estimated: bool,
+    /// The from-model design, when the run has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub design: Option<Design>,
     /// RMS of the network's error f − f̂ (all joints) before and after 2.5 s (N·m), for the
     /// report's claim 4; not part of summary.json.
     #[serde(skip)]
@@ -240,6 +251,9 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
         rms_tau: tau.iter().map(|tj| rms(tj, 0.0)).collect(),
         wall_s,
         events: Vec::new(),
+        vibration: None,
+        design: None,
+        estimated: true,
         network_error_rms: [net(true), net(false)],
     })
 }

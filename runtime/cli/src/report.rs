@@ -19,8 +19,160 @@ fn fmt_opt(v: Option<f64>) -> String {
     v.map_or("never".into(), |x| format!("{x:.2} s"))
 }
 
-/// A claim's figures in one profile and whether they meet it.
-type Verdict<'a> = dyn Fn(&str) -> (String, bool) + 'a;
+/// The mass settling of a run, "n/a" without an estimator.
+fn fmt_mass(m: &RunMetrics) -> String {
+    if m.estimated {
+        fmt_opt(m.mass_settle_s)
+    } else {
+        "n/a".into()
+    }
+}
+
+/// How a claim stands in one profile (docs/model.md §10: a claim is reproduced only when the
+/// mechanism the paper names produced it, inside the model's validity).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub enum Status {
+    Reproduced,
+    NotReproduced,
+    /// The figures meet the claim but a run it rests on left the small-deflection model.
+    OutsideValidity,
+    /// Claim 4's figures are met with the network off too: the estimator did it.
+    ByEstimator,
+    NotRun,
+}
+
+impl Status {
+    fn label(self) -> &'static str {
+        match self {
+            Status::Reproduced => "reproduced",
+            Status::NotReproduced => "not reproduced",
+            Status::OutsideValidity => "outside the model's validity",
+            Status::ByEstimator => "met by the estimator, not the network",
+            Status::NotRun => "not run",
+        }
+    }
+}
+
+/// A run's validity: every link within the deflection limit (runs without figures count as
+/// valid: open-loop, or written before the figures existed).
+fn valid(m: &RunMetrics) -> bool {
+    m.vibration.as_ref().is_none_or(|v| v.valid)
+}
+
+/// Met by the figures, judged by validity of the runs it rests on.
+fn judged(met: bool, runs: &[&RunMetrics]) -> Status {
+    match (met, runs.iter().all(|m| valid(m))) {
+        (false, _) => Status::NotReproduced,
+        (true, true) => Status::Reproduced,
+        (true, false) => Status::OutsideValidity,
+    }
+}
+
+/// The largest peak |w|/l of a run's links, 0 without figures.
+fn worst_ratio(m: &RunMetrics) -> f64 {
+    m.vibration
+        .as_ref()
+        .map_or(0.0, |v| v.peak_deflection_ratio.iter().copied().fold(0.0, f64::max))
+}
+
+/// Runs of one profile (or one stiffness of the study) by run name.
+type Runs<'a> = dyn Fn(&str) -> Option<&'a RunMetrics> + 'a;
+
+/// The five claims of docs/model.md §4.
+const CLAIMS: [&str; 5] = [
+    "1. The mass estimate reaches 6 kg (from 1 kg) in under 0.5 s with small overshoot (W-ANN, ΔM = 5).",
+    "2. With ΔM = 0.5 both W-ANN and ANN track within about 1 s.",
+    "3. With ΔM = 5, W-ANN tracks in about 2 s and ANN in about 5 s, and W-ANN's first-mode vibration is smaller.",
+    "4. The network's estimation error is large at first and small after about 2.5 s.",
+    "5. With the LQR off the arm oscillates badly and does not track, worse for larger ΔM.",
+];
+
+/// Each claim's figures and status on a set of runs.
+fn verdicts(get: &Runs) -> [(String, Status); 5] {
+    let not_run = || ("not run".to_string(), Status::NotRun);
+    let one = match get("w-ann-dm5") {
+        Some(m) => (
+            format!("settles {}, overshoot {:.1} %", fmt_opt(m.mass_settle_s), 100.0 * m.mass_overshoot),
+            judged(m.mass_settle_s.is_some_and(|t| t < 0.5), &[m]),
+        ),
+        None => not_run(),
+    };
+    let two = match (get("w-ann-dm0.5"), get("ann-dm0.5")) {
+        (Some(w), Some(a)) => (
+            format!("W-ANN {} / ANN {}", fmt_t(w.worst_track_settle()), fmt_t(a.worst_track_settle())),
+            judged(w.worst_track_settle() <= 1.5 && a.worst_track_settle() <= 1.5, &[w, a]),
+        ),
+        _ => not_run(),
+    };
+    let three = match (get("w-ann-dm5"), get("ann-dm5")) {
+        (Some(w), Some(a)) => (
+            format!(
+                "W-ANN {} / ANN {}; link-2 first-mode RMS {:.3} / {:.3} m",
+                fmt_t(w.worst_track_settle()),
+                fmt_t(a.worst_track_settle()),
+                w.tip_mode(),
+                a.tip_mode()
+            ),
+            judged(
+                w.worst_track_settle() <= 3.0
+                    && w.worst_track_settle() <= a.worst_track_settle()
+                    && w.tip_mode() < a.tip_mode(),
+                &[w, a],
+            ),
+        ),
+        _ => not_run(),
+    };
+    // The network on (W-ANN) against off (the same estimator, `w-dm5`): met "by the network"
+    // only when its error after 2.5 s is well below what the estimator alone leaves.
+    let four = match (get("w-ann-dm5"), get("w-dm5")) {
+        (Some(on), off) => {
+            let met = on.network_error_rms[1] < 0.2 * on.network_error_rms[0];
+            let without = off.map(|o| o.network_error_rms[1]);
+            let text = format!(
+                "RMS of f − f̂ before / after 2.5 s: {:.2} / {:.2} N·m (W-ANN, ΔM = 5); after 2.5 s with the network off: {}",
+                on.network_error_rms[0],
+                on.network_error_rms[1],
+                without.map_or("not run".into(), |x| format!("{x:.2} N·m"))
+            );
+            let status = match without {
+                None if met => Status::NotRun,
+                Some(w) if met && w <= 2.0 * on.network_error_rms[1] => Status::ByEstimator,
+                _ => judged(met, &[on]),
+            };
+            (text, status)
+        }
+        _ => not_run(),
+    };
+    let five = match (get("lqr-off-dm5"), get("w-ann-dm5"), get("lqr-off-dm0.5")) {
+        (Some(off), Some(on), Some(off_small)) => (
+            format!(
+                "link-2 first-mode RMS, LQR off / on at ΔM = 5: {:.3} / {:.3} m; LQR off at ΔM = 0.5: {:.3} m",
+                off.tip_mode(),
+                on.tip_mode(),
+                off_small.tip_mode()
+            ),
+            judged(
+                off.tip_mode() >= 2.0 * on.tip_mode() && off.tip_mode() > off_small.tip_mode(),
+                &[off, on, off_small],
+            ),
+        ),
+        _ => not_run(),
+    };
+    [one, two, three, four, five]
+}
+
+/// Profiles judged against the paper's claims (not the event profiles or the study).
+fn claim_profiles<'a>(
+    all: &'a BTreeMap<String, Profile>,
+    event_profiles: &BTreeMap<String, Vec<f64>>,
+) -> Vec<&'a String> {
+    all.keys()
+        .filter(|p| !event_profiles.contains_key(*p) && p.as_str() != STUDY)
+        .collect()
+}
+
+/// The stiffness study's profile (scenarios/stiffness/: runs `ei{factor}-{run}`).
+pub const STUDY: &str = "stiffness";
 
 /// The claims of docs/model.md §4, each with the runs' figures side by side.
 pub fn report(
@@ -29,51 +181,15 @@ pub fn report(
     event_profiles: &BTreeMap<String, Vec<f64>>,
 ) -> String {
     let mut r = String::from("# flexarm reproduction of Shen et al.\n\n");
-    r.push_str("Each claim of docs/model.md §4 with the figures of each profile. Settled: |e| ≤ 0.01 rad, |m̂ − m| ≤ 2 % of m, from then to the end.\n\n");
-    let get = |p: &str, run: &str| all.get(p).and_then(|x| x.get(run));
-    // Profiles with payload events are judged in their own section, not by the paper's claims.
-    let profiles: Vec<&String> = all
-        .keys()
-        .filter(|p| !event_profiles.contains_key(*p))
+    r.push_str("Each claim of docs/model.md §4 with the figures of each profile. Settled: |e| ≤ 0.01 rad, |m̂ − m| ≤ 2 % of m, from then to the end. A claim is reproduced only when the mechanism the paper names produced it and every run it rests on stayed inside the small-deflection model (peak |w|/l ≤ 0.1 on every link, docs/model.md §10).\n\n");
+    let profiles = claim_profiles(all, event_profiles);
+    let table: Vec<[(String, Status); 5]> = profiles
+        .iter()
+        .map(|p| {
+            let runs = &all[*p];
+            verdicts(&|run: &str| runs.get(run))
+        })
         .collect();
-    let claims: [(&str, &Verdict); 5] = [
-        ("1. The mass estimate reaches 6 kg (from 1 kg) in under 0.5 s with small overshoot (W-ANN, ΔM = 5).", &|p| match get(p, "w-ann-dm5") {
-            Some(m) => (format!("settles {}, overshoot {:.1} %", fmt_opt(m.mass_settle_s), 100.0 * m.mass_overshoot), m.mass_settle_s.is_some_and(|t| t < 0.5)),
-            None => ("not run".into(), false),
-        }),
-        ("2. With ΔM = 0.5 both W-ANN and ANN track within about 1 s.", &|p| match (get(p, "w-ann-dm0.5"), get(p, "ann-dm0.5")) {
-            (Some(w), Some(a)) => {
-                                (format!("W-ANN {} / ANN {}", fmt_t(w.worst_track_settle()), fmt_t(a.worst_track_settle())), w.worst_track_settle() <= 1.5 && a.worst_track_settle() <= 1.5)
-            }
-            _ => ("not run".into(), false),
-        }),
-        ("3. With ΔM = 5, W-ANN tracks in about 2 s and ANN in about 5 s, and W-ANN's first-mode vibration is smaller.", &|p| match (get(p, "w-ann-dm5"), get(p, "ann-dm5")) {
-            (Some(w), Some(a)) => {
-                                (
-                    format!("W-ANN {} / ANN {}; link-2 first-mode RMS {:.3} / {:.3} m", fmt_t(w.worst_track_settle()), fmt_t(a.worst_track_settle()), w.tip_mode(), a.tip_mode()),
-                    w.worst_track_settle() <= 3.0 && w.worst_track_settle() <= a.worst_track_settle() && w.tip_mode() < a.tip_mode(),
-                )
-            }
-            _ => ("not run".into(), false),
-        }),
-        ("4. The network's estimation error is large at first and small after about 2.5 s.", &|p| match get(p, "w-ann-dm5") {
-            Some(m) => (
-                format!("RMS of f − f̂ before / after 2.5 s: {:.2} / {:.2} N·m (W-ANN, ΔM = 5)", m.network_error_rms[0], m.network_error_rms[1]),
-                m.network_error_rms[1] < 0.2 * m.network_error_rms[0],
-            ),
-            None => ("not run".into(), false),
-        }),
-        ("5. With the LQR off the arm oscillates badly and does not track, worse for larger ΔM.", &|p| match (get(p, "lqr-off-dm5"), get(p, "w-ann-dm5"), get(p, "lqr-off-dm0.5")) {
-            (Some(off), Some(on), Some(off_small)) => (
-                format!(
-                    "link-2 first-mode RMS, LQR off / on at ΔM = 5: {:.3} / {:.3} m; LQR off at ΔM = 0.5: {:.3} m",
-                    off.tip_mode(), on.tip_mode(), off_small.tip_mode()
-                ),
-                off.tip_mode() >= 2.0 * on.tip_mode() && off.tip_mode() > off_small.tip_mode(),
-            ),
-            _ => ("not run".into(), false),
-        }),
-    ];
     let _ = write!(r, "| claim |");
     for p in &profiles {
         let _ = write!(r, " {p} |");
@@ -83,36 +199,49 @@ pub fn report(
         r.push_str("---|");
     }
     r.push('\n');
-    for (claim, f) in claims {
+    for (c, claim) in CLAIMS.iter().enumerate() {
         let _ = write!(r, "| {claim} |");
-        for p in &profiles {
-            let (text, ok) = f(p);
-            let _ = write!(
-                r,
-                " {text} — **{}** |",
-                if ok { "reproduced" } else { "not reproduced" }
-            );
+        for v in &table {
+            let (text, status) = &v[c];
+            let _ = write!(r, " {text} — **{}** |", status.label());
         }
         r.push('\n');
     }
-    r.push_str("\n## Runs\n\n| profile | run | mass settle | track settle j1, j2 | RMS e j1, j2 (rad) | max abs e, last 2 s | link-2 mode-1 RMS after 2 s (m) | RMS τ (N·m) |\n|---|---|---|---|---|---|---|---|\n");
+    r.push_str("\n## Runs\n\nPeak |w|/l: the largest transverse deflection along each flexible link over the run against its length (valid: ≤ 0.1 on every link); payload error: RMS distance of the payload from where the undeflected arm on the reference would hold it; residual: RMS of link 2's peak deflection of the modes minus their quasi-static part (eq. 8); torque rate: RMS of Δτ/Δt over the control samples.\n\n| profile | run | mass settle | track settle j1, j2 | RMS e j1, j2 (rad) | max abs e, last 2 s | link-2 mode-1 RMS after 2 s (m) | RMS τ (N·m) | peak abs w / l, links | valid | payload error RMS (m) | residual RMS, link 2 (m) | torque rate RMS (N·m/s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (p, runs) in all {
         for (name, m) in runs {
+            let list = |v: &[f64], digits: usize| -> String {
+                v.iter()
+                    .map(|x| format!("{x:.digits$}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let (ratio, ok, ep, resid, rate) = match &m.vibration {
+                Some(v) => (
+                    list(&v.peak_deflection_ratio, 3),
+                    if v.valid { "yes" } else { "**no**" },
+                    format!("{:.3}", v.payload_error_rms),
+                    v.residual_vibration_rms
+                        .last()
+                        .map_or("—".into(), |x| format!("{x:.4}")),
+                    list(&v.torque_rate_rms, 0),
+                ),
+                None => ("—".into(), "—", "—".into(), "—".into(), "—".into()),
+            };
             let _ = writeln!(
                 r,
-                "| {p} | {name} | {} | {}, {} | {:.4}, {:.4} | {:.4}, {:.4} | {:.4} | {:.1}, {:.1} |",
-                fmt_opt(m.mass_settle_s),
-                fmt_opt(m.track_settle_s[0]),
-                fmt_opt(m.track_settle_s[1]),
-                m.rms_error[0],
-                m.rms_error[1],
-                m.max_abs_error_last_2s[0],
-                m.max_abs_error_last_2s[1],
+                "| {p} | {name} | {} | {} | {} | {} | {:.4} | {} | {ratio} | {ok} | {ep} | {resid} | {rate} |",
+                fmt_mass(m),
+                m.track_settle_s.iter().map(|t| fmt_opt(*t)).collect::<Vec<_>>().join(", "),
+                list(&m.rms_error, 4),
+                list(&m.max_abs_error_last_2s, 4),
                 m.tip_mode(),
-                m.rms_tau[0],
-                m.rms_tau[1]
+                list(&m.rms_tau, 1),
             );
         }
+    }
+    if let Some(study) = all.get(STUDY) {
+        r.push_str(&stiffness_study(study));
     }
     if let Some(improved) = all.get("improved") {
         r.push_str(&limits(improved));
@@ -126,6 +255,61 @@ pub fn report(
             let _ = writeln!(r, "![{profile} {n}]({profile}/plots/{n}.png)\n");
         }
     }
+    r
+}
+
+/// The stiffness factors of the study's runs (`ei{factor}-…`), ascending.
+pub fn study_factors(p: &Profile) -> Vec<u32> {
+    let mut f: Vec<u32> = p
+        .keys()
+        .filter_map(|run| run.strip_prefix("ei")?.split('-').next()?.parse().ok())
+        .collect();
+    f.sort_unstable();
+    f.dedup();
+    f
+}
+
+/// The stiffness study: the claims at each EI factor, with validity, μ and the time-scale
+/// separation the singular-perturbation split assumes (docs/model.md §9).
+fn stiffness_study(p: &Profile) -> String {
+    let mut r = String::from("\n## Stiffness study\n\nThe paper's arm at EI × 1, 10 and 100 (models/shen2023*.toml), every setting designed from the model (`design = \"from-model\"`, docs/model.md §9), judged by the same rules. μ = (min kᵢⱼ)^(−1/2); ω₁: the lowest held-joint mode along the path at the nominal 1 kg; ω_c: the slow loop's bandwidth; the law is the paper's slow subsystem when ω₁/ω_c ≥ 3, else the full model.\n\n| EI × | μ | ω₁ (rad/s) | ω_c (rad/s) | ω₁/ω_c | law | control rate (Hz) | worst peak abs w/l | all runs valid |");
+    for claim in CLAIMS {
+        let _ = write!(r, " {} |", &claim[..claim.find(' ').unwrap_or(0)]);
+    }
+    r.push_str("\n|---|---|---|---|---|---|---|---|---|");
+    for _ in CLAIMS {
+        r.push_str("---|");
+    }
+    r.push('\n');
+    for factor in study_factors(p) {
+        let prefix = format!("ei{factor}-");
+        let get = |run: &str| p.get(&format!("{prefix}{run}"));
+        let runs: Vec<&RunMetrics> = p
+            .iter()
+            .filter(|(k, _)| k.starts_with(&prefix))
+            .map(|(_, m)| m)
+            .collect();
+        let Some(d) = runs.iter().find_map(|m| m.design.as_ref()) else {
+            continue;
+        };
+        let worst = runs.iter().map(|m| worst_ratio(m)).fold(0.0, f64::max);
+        let _ = write!(
+            r,
+            "| {factor} | {:.4} | {:.2} | {:.2} | {:.2} | {} | {:.0} | {worst:.3} | {} |",
+            d.mu,
+            d.omega_first_mode,
+            d.omega_slow,
+            d.separation,
+            d.inverse_dynamics,
+            d.min_control_rate,
+            if runs.iter().all(|m| valid(m)) { "yes" } else { "no" },
+        );
+        for (text, status) in verdicts(&get) {
+            let _ = write!(r, " {text} — **{}** |", status.label());
+        }
+        r.push('\n');
+    }
+    r.push_str("\nThe control rate column is the design's lowest; the study's files run at the next multiple of 500 Hz above it, or 1 kHz.\n");
     r
 }
 

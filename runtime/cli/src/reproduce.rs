@@ -135,6 +135,9 @@ fn execute(job: &Job, out: &Path) -> Done {
     };
     let mut m = metrics(&o.trajectory, job.payload, o.summary.wall_s).map_err(metrics_failed)?;
     m.events = event_metrics(&o.trajectory, &o.summary).map_err(metrics_failed)?;
+    m.vibration = o.summary.vibration.clone();
+    m.design = o.summary.design.clone();
+    m.estimated = o.summary.controller_counters.contains_key("estimator_updates");
     Ok((m, Columns::from(&o.trajectory)))
 }
 

@@ -30,7 +30,7 @@ pub const SLOW_MODE_PER_SAMPLE: f64 = 0.2;
 /// The full law's acceleration gain per sample: Kv·T (the improved profile's 0.4).
 pub const FULL_GAIN_PER_SAMPLE: f64 = 0.4;
 /// Damping ratio the LQR gives the least damped fast mode at the start configuration.
-pub const LQR_DAMPING: f64 = 0.1;
+pub const LQR_DAMPING: f64 = 0.03;
 /// The excitation threshold as a fraction of the regressor's scale on the path.
 pub const EXCITATION_FRACTION: f64 = 1e-6;
 
@@ -52,6 +52,8 @@ pub struct DesignRequest<'a> {
 /// The designed settings and the figures they came from (written to summary.json).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Design {
+    /// μ = (min kᵢⱼ)^(−1/2) of the singular-perturbation split (eqs. 5–11).
+    pub mu: f64,
     /// The path's frequency: max over joints of RMS(θ̈d)/RMS(θ̇d) (rad/s).
     pub omega_path: f64,
     /// Lowest held-joint mode along the path at the nominal payload (rad/s).
@@ -211,11 +213,12 @@ pub fn design<
     ];
     let mut theta0 = [0.0; NR];
     request.path.evaluate(0.0, &mut theta0, &mut rate, &mut acc);
-    let (lqr_q, lqr_r, lqr_fastest) =
+    let (mu, lqr_q, lqr_r, lqr_fastest) =
         lqr_weights::<M, N, NV, NR, NF, NX>(&model, &mut ws, &theta0)?;
     speed_sq.sort_by(f64::total_cmp);
     let scale = speed_sq[speed_sq.len() / 2].max(f64::MIN_POSITIVE);
     Ok(Design {
+        mu,
         omega_path,
         omega_first_mode: omega_1,
         omega_max_mode: omega_max,
@@ -284,7 +287,7 @@ fn lqr_weights<
     model: &JointSpaceModel<M, N, NV, NR, NF>,
     ws: &mut JointSpaceWorkspace<N>,
     theta0: &[f64; NR],
-) -> Result<(Vec<f64>, Vec<f64>, f64), DesignError> {
+) -> Result<(f64, Vec<f64>, Vec<f64>, f64), DesignError> {
     let sp = model.singular_perturbation(ws, theta0, &[0.0; NR])?;
     let (a, b) = sp.fast_system::<NX>();
     let inverse_nff = sp
@@ -343,6 +346,7 @@ fn lqr_weights<
     let rho = 10f64.powf(lo);
     let fastest = poles(rho).map_or(0.0, |p| p.1);
     Ok((
+        sp.mu,
         q_diag,
         (0..NR).map(|i| rho * sp.n_rr[(i, i)]).collect(),
         fastest,

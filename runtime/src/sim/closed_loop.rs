@@ -5,6 +5,8 @@
 
 use super::engine::{run_with, Control, Driver, Failure, Outcome, Progress, RunConfig, SimError};
 use super::open_loop::OpenLoop;
+use super::vibration::{Vibration, VibrationMonitor};
+use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
 use crate::control::composite::{CompositeController, Diagnostics, Measurement};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
 use crate::dynamics::plant::{Disturbance, Plant};
@@ -26,6 +28,9 @@ pub struct ClosedLoop<
     disturbance: Disturbance,
     ws: JointSpaceWorkspace<N>,
     last: Diagnostics<NR>,
+    deflection: LinkDeflection,
+    peaks: Vec<LinkPeak>,
+    monitor: VibrationMonitor,
 }
 
 impl<
@@ -42,13 +47,23 @@ impl<
         controller: CompositeController<M, N, NV, NR, NF, NX>,
         true_payload: f64,
         disturbance: Disturbance,
+        period: f64,
     ) -> Self {
+        let deflection = LinkDeflection::new::<M, N>();
+        let lengths = deflection
+            .links()
+            .iter()
+            .map(|&l| M::LINK_LENGTHS[l])
+            .collect();
         ClosedLoop {
             controller,
             true_payload,
             disturbance,
             ws: JointSpaceWorkspace::default(),
             last: Diagnostics::default(),
+            peaks: vec![LinkPeak::default(); deflection.flexible_links()],
+            deflection,
+            monitor: VibrationMonitor::new(lengths, NR, period),
         }
     }
 
@@ -57,8 +72,13 @@ impl<
         &self.last
     }
 
-    /// f = ΔM̄rr θ̈r + ΔH̄rr θ̇r + ξ (eq. 30) at the true state, Δ = truth − estimate.
-    fn lumped_uncertainty(&mut self, t: f64, y: &State<N>) -> Result<[f64; NR], Failure> {
+    /// f = ΔM̄rr θ̈r + ΔH̄rr θ̇r + ξ (eq. 30) at the true state, Δ = truth − estimate, and the
+    /// true quasi-static modes q̄ = μ²z̄ (eq. 8) under the applied torque and disturbance.
+    fn lumped_uncertainty(
+        &mut self,
+        t: f64,
+        y: &State<N>,
+    ) -> Result<([f64; NR], [f64; NF]), Failure> {
         let theta: [f64; NR] = std::array::from_fn(|i| y.zeta[M::BASE + i]);
         let theta_dot: [f64; NR] = std::array::from_fn(|i| y.zeta_dot[M::BASE + i]);
         let truth = JointSpaceModel::<M, N, NV, NR, NF>::new(self.true_payload)
@@ -70,9 +90,29 @@ impl<
         let tddr = SVector::<f64, NR>::from(self.last.theta_ddot_r);
         let tdr = SVector::<f64, NR>::from(self.last.theta_dot_r);
         let f = (truth.m_rr - estimate.m_rr) * tddr + (truth.h_rr - estimate.h_rr) * tdr;
-        Ok(std::array::from_fn(|i| {
-            f[i] + self.disturbance.value(t, theta[i], theta_dot[i])
-        }))
+        let xi: [f64; NR] =
+            std::array::from_fn(|i| self.disturbance.value(t, theta[i], theta_dot[i]));
+        let tau_minus_xi = SVector::<f64, NR>::from_fn(|i, _| {
+            self.last.tau_slow[i] + self.last.tau_fast[i] - xi[i]
+        });
+        let z_bar = truth
+            .z_bar(&SVector::from(theta_dot), &tau_minus_xi)
+            .ok_or(Failure::SingularTruth)?;
+        let mu2 = truth.mu * truth.mu;
+        Ok((
+            std::array::from_fn(|i| f[i] + xi[i]),
+            std::array::from_fn(|i| mu2 * z_bar[i]),
+        ))
+    }
+
+    /// |r_p(ζ) − r_p(ζ on the reference (the path once the start-up blend is over), undeflected)| (m).
+    fn payload_error(&self, zeta: &[f64; N]) -> f64 {
+        let mut rigid = *zeta;
+        rigid[M::BASE..M::BASE + NR].copy_from_slice(&self.last.theta_r);
+        rigid[M::BASE + NR..].fill(0.0);
+        let p = M::payload_position(zeta, &M::trig(zeta));
+        let d = M::payload_position(&rigid, &M::trig(&rigid));
+        (p[0] - d[0]).hypot(p[1] - d[1])
     }
 }
 
@@ -94,6 +134,10 @@ impl<
         let mut out = [0.0; NR];
         self.last = self.controller.step(t, &meas, &mut out)?;
         tau.copy_from_slice(&out);
+        self.deflection
+            .peaks(&y.zeta[M::BASE + NR..], &mut self.peaks);
+        self.monitor
+            .sample(self.peaks.iter().map(|p| p.deflection), &out);
         Ok(())
     }
 
@@ -124,6 +168,10 @@ impl<
         self.true_payload = payload;
     }
 
+    fn vibration(&self) -> Option<Vibration> {
+        Some(self.monitor.figures())
+    }
+
     fn columns(&self) -> Vec<String> {
         let per_joint = |groups: &[&str]| -> Vec<String> {
             groups
@@ -134,11 +182,18 @@ impl<
         let mut c = per_joint(&["theta{}_d", "theta{}_r", "e{}", "s{}"]);
         c.push("m_hat".into());
         c.extend(per_joint(&["f_hat{}", "f{}", "tau_slow{}", "tau_fast{}"]));
+        c.extend(self.deflection.links().iter().map(|l| format!("w{}", l + 1)));
+        c.extend(
+            M::COORDINATES[M::BASE + NR..]
+                .iter()
+                .map(|q| format!("{q}_residual")),
+        );
+        c.push("ep".into());
         c
     }
 
     fn values(&mut self, t: f64, y: &State<N>, out: &mut Vec<f64>) -> Result<(), Failure> {
-        let f = self.lumped_uncertainty(t, y)?;
+        let (f, q_bar) = self.lumped_uncertainty(t, y)?;
         let d = self.last;
         for group in [&d.theta_d, &d.theta_r, &d.e, &d.s] {
             out.extend_from_slice(group);
@@ -147,6 +202,16 @@ impl<
         for group in [&d.f_hat, &f, &d.tau_slow, &d.tau_fast] {
             out.extend_from_slice(group);
         }
+        self.deflection
+            .peaks(&y.zeta[M::BASE + NR..], &mut self.peaks);
+        out.extend(self.peaks.iter().map(|p| p.deflection));
+        let residual: [f64; NF] = std::array::from_fn(|i| y.zeta[M::BASE + NR + i] - q_bar[i]);
+        out.extend_from_slice(&residual);
+        let ep = self.payload_error(&y.zeta);
+        out.push(ep);
+        self.deflection.peaks(&residual, &mut self.peaks);
+        self.monitor
+            .row(ep, self.peaks.iter().map(|p| p.deflection));
         Ok(())
     }
 }
@@ -178,7 +243,12 @@ pub fn run<
             let controller =
                 CompositeController::<M, N, NV, NR, NF, NX>::new((**settings).clone(), &zeta0)
                     .map_err(|e| SimError::at(0.0, e))?;
-            let mut driver = ClosedLoop::new(controller, config.payload, config.disturbance);
+            let mut driver = ClosedLoop::new(
+                controller,
+                config.payload,
+                config.disturbance,
+                1.0 / config.control_rate,
+            );
             run_with(config, &plant, &mut driver, progress)
         }
     }

@@ -2,6 +2,7 @@
 //! [`Driver`] choosing the torques at each sample (zero-order hold), the integrator between
 //! samples, and the typed trajectory and summary that come out.
 
+use super::vibration::Vibration;
 use super::events::{self, Event};
 use super::open_loop::Input;
 use super::output::{Summary, Trajectory};
@@ -245,6 +246,10 @@ pub trait Driver<const N: usize> {
     /// The true payload after a payload event. For the driver's record columns only: a
     /// controller must not read it.
     fn payload_changed(&mut self, _payload: f64) {}
+    /// The run's vibration figures for summary.json (a closed loop), None when not measured.
+    fn vibration(&self) -> Option<Vibration> {
+        None
+    }
 }
 
 /// Checks the configuration's vector lengths against model `M`.
@@ -373,6 +378,7 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         driver.marks(),
         start.elapsed().as_secs_f64(),
     );
+    summary.vibration = driver.vibration();
     Ok(Outcome {
         trajectory,
         summary,

@@ -6,3 +6,4 @@ pub mod engine;
 pub mod events;
 pub mod open_loop;
 pub mod output;
+pub mod vibration;

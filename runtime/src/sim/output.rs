@@ -3,6 +3,7 @@
 
 use super::engine::{Control, Outcome, RunConfig, SimError};
 use super::events::EventRecord;
+use super::vibration::Vibration;
 use crate::control::design::Design;
 use crate::model::GeneratedModel;
 use crate::numerics::integrator::{Method, Stats};
@@ -65,6 +66,10 @@ pub struct Summary {
     /// When the driver noticed things (a closed loop: the estimator's change detections, s).
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub controller_marks: BTreeMap<String, Vec<f64>>,
+    /// Deflection, payload error, residual vibration, torque rate and the validity flag
+    /// (closed-loop runs; docs/model.md §10).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub vibration: Option<Vibration>,
     /// The from-model controller design and the figures behind it (docs/model.md §9).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub design: Option<Design>,
@@ -103,6 +108,7 @@ impl Summary {
             final_zeta: vec![],
             controller_counters: BTreeMap::new(),
             controller_marks: BTreeMap::new(),
+            vibration: None,
             design: match &config.control {
                 Control::Composite(settings) => settings.design.clone(),
                 Control::OpenLoop(_) => None,
