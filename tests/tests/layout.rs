@@ -1,5 +1,6 @@
 //! The runtime's layout holds what ARCHITECTURE.md says: the library `flexarm` carries no CLI,
-//! plotting or progress-bar crate, and its modules depend downwards only (no import cycle).
+//! plotting or progress-bar crate and no dependency outside its allowed list, and its modules
+//! depend downwards only (no import cycle).
 
 use flexarm_tests::workspace_root;
 use std::collections::BTreeSet;
@@ -8,6 +9,26 @@ use std::path::{Path, PathBuf};
 /// The runtime's modules, lowest first: each may name only modules before it.
 const LAYERS: [&str; 7] = [
     "numerics", "model", "dynamics", "control", "sim", "scenario", "catalog",
+];
+
+/// Every dependency the library may have, and why: a new one is a decision, made here.
+const LIBRARY_DEPENDENCIES: [(&str, &str); 6] = [
+    (
+        "flexarm-input",
+        "reading model and scenario files with located errors",
+    ),
+    ("serde", "the scenario schema and the run outputs"),
+    ("serde_json", "summary.json and the trajectory files"),
+    ("thiserror", "the typed errors"),
+    (
+        "nalgebra",
+        "fixed-size linear algebra in the control loop (no allocation per step)",
+    ),
+    (
+        "faer",
+        "design-time eigendecompositions (dynamics::modal_analysis); default features off: \
+         no rayon threads, rand, npy or sparse code in a flight library",
+    ),
 ];
 
 #[test]
@@ -22,9 +43,31 @@ fn the_library_links_no_cli_plotting_or_progress_crate() {
             "runtime/Cargo.toml depends on {banned}"
         );
     }
+    let allowed: BTreeSet<&str> = LIBRARY_DEPENDENCIES.iter().map(|(name, _)| *name).collect();
+    let actual: BTreeSet<&str> = deps.keys().map(String::as_str).collect();
+    assert_eq!(
+        actual, allowed,
+        "runtime/Cargo.toml's [dependencies] differ from the allowed list (with reasons) here"
+    );
+    // faer's entry, in the library's manifest or (`workspace = true`) the workspace's.
+    let mut faer = deps["faer"].as_table().expect("faer = { … }").clone();
+    if faer.get("workspace").and_then(toml::Value::as_bool) == Some(true) {
+        let root =
+            std::fs::read_to_string(workspace_root().join("Cargo.toml")).expect("Cargo.toml");
+        let root: toml::Table = root.parse().expect("TOML");
+        faer = root["workspace"]["dependencies"]["faer"]
+            .as_table()
+            .expect("[workspace.dependencies] faer = { … }")
+            .clone();
+    }
+    assert_eq!(
+        faer.get("default-features").and_then(toml::Value::as_bool),
+        Some(false),
+        "faer's default features (rayon, rand, npy, sparse) stay off"
+    );
     assert!(
-        deps.contains_key("nalgebra"),
-        "the check reads the real table: {deps:?}"
+        faer.get("features").is_none(),
+        "faer needs no feature: {faer:?}"
     );
 }
 
