@@ -220,45 +220,6 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         Ok((mrr - mfr.transpose() * x, hr - mfr.transpose() * y))
     }
 
-    /// Frequencies (rad/s, ascending) of the modes with the joints held at θ and q = 0: the
-    /// generalized eigenvalues of (K_ff, M*_ff).
-    pub fn held_joint_frequencies(
-        &self,
-        ws: &mut JointSpaceWorkspace<N>,
-        theta: &[f64; NR],
-    ) -> Result<[f64; NF], PlantError> {
-        let mut nu = [0.0; NV];
-        nu[..NR].copy_from_slice(theta);
-        let m = self.mass(ws, &nu)?;
-        let mff: SMatrix<f64, NF, NF> = m.fixed_view::<NF, NF>(NR, NR).into_owned();
-        let l = nalgebra::DMatrix::from_fn(NF, NF, |i, j| mff[(i, j)])
-            .cholesky()
-            .ok_or(PlantError::SingularMassMatrix)?;
-        // L⁻¹ K L⁻ᵀ with K diagonal.
-        let mut a = nalgebra::DMatrix::from_fn(NF, NF, |i, j| {
-            if i == j {
-                M::STIFFNESS[M::BASE + NR + i]
-            } else {
-                0.0
-            }
-        });
-        let l = l.l();
-        if !l.solve_lower_triangular_mut(&mut a) {
-            return Err(PlantError::SingularMassMatrix);
-        }
-        let mut a = a.transpose();
-        if !l.solve_lower_triangular_mut(&mut a) {
-            return Err(PlantError::SingularMassMatrix);
-        }
-        let mut w: Vec<f64> = a
-            .symmetric_eigenvalues()
-            .iter()
-            .map(|x| x.max(0.0).sqrt())
-            .collect();
-        w.sort_by(f64::total_cmp);
-        Ok(std::array::from_fn(|i| w[i]))
-    }
-
     /// The slow and fast subsystems at joint angles θ and rates θ̇ (q = q̇ = 0).
     pub fn singular_perturbation(
         &self,

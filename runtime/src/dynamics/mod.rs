@@ -2,4 +2,5 @@
 
 pub mod impact;
 pub mod joint_space;
+pub mod modal_analysis;
 pub mod plant;
