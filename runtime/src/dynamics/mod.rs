@@ -4,4 +4,5 @@
 pub mod deflection;
 pub mod impact;
 pub mod joint_space;
+pub mod modal_analysis;
 pub mod plant;
