@@ -7,7 +7,7 @@ use crate::report::report;
 use flexarm::input::{number, InputError};
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::{RunConfig, SimError};
-use flexarm::sim::output::{write_atomic, write_outputs};
+use flexarm::sim::output::{to_json, write_atomic, write_outputs};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -233,7 +233,7 @@ pub fn reproduce(
             figures.insert(profile, names?);
         }
     }
-    let json = serde_json::to_string_pretty(&all).map_err(|e| {
+    let json = to_json(&all).map_err(|e| {
         ReproduceError::Output(SimError::Output {
             path: "summary.json".into(),
             source: e.into(),

@@ -250,8 +250,9 @@ impl Trajectory {
         Some(self.data.iter().skip(j).step_by(self.width()).copied())
     }
 
-    /// The CSV text: a header line, then one line per row, values in Rust's shortest
-    /// round-trip form.
+    /// The CSV text: a header line, then one line per row, each value rounded to
+    /// [`SIGNIFICANT_DIGITS`] significant digits ([`round_significant`]) and printed in Rust's
+    /// shortest round-trip form of that (`0.3`, not `0.30000000000000004`; `1e-13` stays).
     pub fn to_csv(&self) -> String {
         let mut csv = self.columns.join(",");
         csv.push('\n');
@@ -260,12 +261,104 @@ impl Trajectory {
                 if j > 0 {
                     csv.push(',');
                 }
-                let _ = write!(csv, "{v:?}");
+                let _ = write!(csv, "{:?}", round_significant(*v));
             }
             csv.push('\n');
         }
         csv
     }
+}
+
+/// Significant digits of every f64 in summary.json and trajectory.csv: more than any figure of
+/// a run means (its integration tolerances are 1e-9 at best), fewer than f64's 15.9, so the
+/// residue of decimal arithmetic (`1.3800000000000001`, `0.1 + 0.2`) is not printed.
+pub const SIGNIFICANT_DIGITS: usize = 12;
+
+/// `x` rounded to [`SIGNIFICANT_DIGITS`] significant digits: the double nearest the decimal
+/// `x` rounds to (correctly rounded both ways, so deterministic); −0 becomes 0, ±∞ and NaN
+/// are unchanged. Its shortest round-trip form has at most that many digits.
+pub fn round_significant(x: f64) -> f64 {
+    if x == 0.0 {
+        return 0.0;
+    }
+    if !x.is_finite() {
+        return x;
+    }
+    // `{:.11e}` is the exact decimal rounding of x's binary value; parsing it back is exact
+    // too. The result is finite: rounding f64::MAX to 12 digits rounds down.
+    format!("{x:.prec$e}", prec = SIGNIFICANT_DIGITS - 1)
+        .parse()
+        .unwrap_or(x)
+}
+
+/// serde_json's pretty formatter with every f64 rounded by [`round_significant`]; integers
+/// (counters, sample counts) pass unchanged. serde_json never hands a non-finite number to a
+/// formatter (it would write `null`); the engine refuses non-finite states and torques before
+/// a summary holds any.
+struct Rounded(serde_json::ser::PrettyFormatter<'static>);
+
+impl serde_json::ser::Formatter for Rounded {
+    fn write_f64<W: ?Sized + std::io::Write>(
+        &mut self,
+        w: &mut W,
+        value: f64,
+    ) -> std::io::Result<()> {
+        serde_json::ser::CompactFormatter.write_f64(w, round_significant(value))
+    }
+    fn write_f32<W: ?Sized + std::io::Write>(
+        &mut self,
+        w: &mut W,
+        value: f32,
+    ) -> std::io::Result<()> {
+        self.write_f64(w, f64::from(value))
+    }
+    fn begin_array<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.begin_array(w)
+    }
+    fn end_array<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.end_array(w)
+    }
+    fn begin_array_value<W: ?Sized + std::io::Write>(
+        &mut self,
+        w: &mut W,
+        first: bool,
+    ) -> std::io::Result<()> {
+        self.0.begin_array_value(w, first)
+    }
+    fn end_array_value<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.end_array_value(w)
+    }
+    fn begin_object<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.begin_object(w)
+    }
+    fn end_object<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.end_object(w)
+    }
+    fn begin_object_key<W: ?Sized + std::io::Write>(
+        &mut self,
+        w: &mut W,
+        first: bool,
+    ) -> std::io::Result<()> {
+        self.0.begin_object_key(w, first)
+    }
+    fn begin_object_value<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.begin_object_value(w)
+    }
+    fn end_object_value<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.0.end_object_value(w)
+    }
+}
+
+/// Pretty JSON of `value` with every f64 rounded to [`SIGNIFICANT_DIGITS`] significant digits
+/// (summary.json of a run and of `flexarm reproduce`); fields in declaration order.
+pub fn to_json<T: Serialize + ?Sized>(value: &T) -> Result<String, serde_json::Error> {
+    let mut out = Vec::new();
+    let formatter = Rounded(serde_json::ser::PrettyFormatter::new());
+    value.serialize(&mut serde_json::Serializer::with_formatter(
+        &mut out, formatter,
+    ))?;
+    // serde_json writes only UTF-8; the error cannot happen.
+    String::from_utf8(out).map_err(serde::ser::Error::custom)
 }
 
 /// Writes `contents` to `path` through a temporary file in the same directory and a rename,
@@ -290,7 +383,7 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
         path: dir.display().to_string(),
         source,
     })?;
-    let json = serde_json::to_string_pretty(&outcome.summary).map_err(|e| SimError::Output {
+    let json = to_json(&outcome.summary).map_err(|e| SimError::Output {
         path: dir.join("summary.json").display().to_string(),
         source: e.into(),
     })?;
@@ -299,4 +392,115 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
         outcome.trajectory.to_csv().as_bytes(),
     )?;
     write_atomic(&dir.join("summary.json"), json.as_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn summary() -> Summary {
+        Summary {
+            scenario: "s.toml".into(),
+            model: "m".into(),
+            duration: 10.0,
+            samples: 10_000,
+            rows: 2001,
+            integrator: "rk4".into(),
+            evaluations: 123_456_789_012_345,
+            accepted_steps: 1,
+            rejected_steps: 0,
+            max_abs_px: Some(1e-13),
+            max_abs_py: Some(0.1 + 0.2),
+            max_abs_l0: Some(-2.5e-300),
+            max_momentum_drift: Some(1.0 / 3.0),
+            events: Vec::new(),
+            energy_initial: 1.3800000000000001,
+            energy_final: 0.0,
+            max_abs_energy_change: 123_456_789.123_456_79,
+            max_abs_tau: vec![0.1 + 0.7, 1.0],
+            final_zeta: vec![-0.0, 1e300],
+            controller_counters: BTreeMap::from([("updates".to_string(), u64::MAX)]),
+            controller_marks: BTreeMap::from([("detections".to_string(), vec![3.0 + 0.009])]),
+            momentum_reference: None,
+            exchanged: [0.0; 3],
+            wall_s: 0.123_456_789_012_345,
+        }
+    }
+
+    /// Significant digits of a JSON or CSV number as printed.
+    fn digits(text: &str) -> usize {
+        let mantissa = text.split(['e', 'E']).next().unwrap_or_default();
+        let d: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+        d.trim_start_matches('0').trim_end_matches('0').len().max(1)
+    }
+
+    #[test]
+    fn summary_numbers_are_rounded_to_twelve_significant_digits() {
+        let s = summary();
+        let json = to_json(&s).expect("json");
+        let v: serde_json::Value = serde_json::from_str(&json).expect("valid JSON");
+        assert_eq!(v["energy_initial"].as_f64(), Some(1.38), "{json}");
+        assert!(json.contains("\"energy_initial\": 1.38,"), "{json}");
+        assert_eq!(v["max_abs_py"].as_f64(), Some(0.3));
+        assert_eq!(v["max_abs_tau"][0].as_f64(), Some(0.8));
+        assert_eq!(v["controller_marks"]["detections"][0].as_f64(), Some(3.009));
+        // Tiny and huge values keep their magnitude.
+        assert_eq!(v["max_abs_px"].as_f64(), Some(1e-13));
+        assert_eq!(v["max_abs_l0"].as_f64(), Some(-2.5e-300));
+        assert_eq!(v["final_zeta"][1].as_f64(), Some(1e300));
+        assert!(json.contains("\n    0.0,\n"), "−0 is written as 0: {json}");
+        // Integers are not floats: every digit stays.
+        assert_eq!(v["evaluations"].as_u64(), Some(123_456_789_012_345));
+        assert_eq!(v["controller_counters"]["updates"].as_u64(), Some(u64::MAX));
+        assert!(json.contains("\"rows\": 2001,"));
+        // Every float within half a unit of the 12th digit of the value it stands for, and
+        // printed with at most 12 significant digits.
+        for (key, exact) in [
+            ("max_momentum_drift", 1.0 / 3.0),
+            ("max_abs_energy_change", 123_456_789.123_456_79),
+            ("wall_s", 0.123_456_789_012_345),
+        ] {
+            let x = v[key].as_f64().expect(key);
+            assert!((x - exact).abs() <= 5e-12 * exact.abs(), "{key}: {x}");
+            assert_ne!(x, exact, "{key} was not rounded");
+        }
+        for token in json.split([' ', ',', '\n', '[', ']']) {
+            if token.contains(['.', 'e']) && token.parse::<f64>().is_ok() {
+                assert!(digits(token) <= SIGNIFICANT_DIGITS, "{token} in {json}");
+            }
+        }
+        // Field order is the struct's, as before the rounding.
+        let at = |k: &str| json.find(&format!("\"{k}\"")).expect(k);
+        assert!(at("scenario") < at("model") && at("energy_initial") < at("wall_s"));
+    }
+
+    #[test]
+    fn rounding_is_idempotent_and_close() {
+        let mut x = 0.1_f64;
+        for i in 0..2000 {
+            x = (x * 1.618_033_988_749_895 + 0.377) % 1.0e3 * if i % 2 == 0 { 1.0 } else { -1e-7 };
+            let r = round_significant(x);
+            assert_eq!(round_significant(r), r, "{x}");
+            assert!((r - x).abs() <= 5.000_001e-12 * x.abs(), "{x} -> {r}");
+            assert!(
+                digits(&format!("{r:?}")) <= SIGNIFICANT_DIGITS,
+                "{x} -> {r:?}"
+            );
+        }
+        assert_eq!(round_significant(f64::MAX), 1.797_693_134_86e308);
+        assert!(round_significant(f64::NAN).is_nan());
+        assert_eq!(round_significant(-0.0).to_bits(), 0.0f64.to_bits());
+    }
+
+    #[test]
+    fn csv_values_are_rounded_and_times_stay_exact() {
+        let mut tr = Trajectory::with_columns(vec!["t".into(), "x".into(), "y".into()]);
+        tr.push(&[0.03, 0.1 + 0.2, 1e-13]);
+        tr.push(&[0.1 + 0.7, 1.0 / 3.0, -1.3800000000000001]);
+        let csv = tr.to_csv();
+        assert_eq!(
+            csv, "t,x,y\n0.03,0.3,1e-13\n0.8,0.333333333333,-1.38\n",
+            "{csv}"
+        );
+    }
 }
