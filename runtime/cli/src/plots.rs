@@ -1,7 +1,11 @@
 //! The reproduction's figures, as SVG and PNG, drawn with plotters and an embedded DejaVu Sans
 //! (no system font or package needed): payload estimate (paper Fig. 3), network estimate vs
 //! true uncertainty (Fig. 5), joint tracking (Figs. 4, 6, 8, …) and first-mode coordinates
-//! (Figs. 7, 9, 10, …), W-ANN and ANN overlaid where the paper compares them.
+//! (Figs. 7, 9, 10, …), W-ANN and ANN overlaid where the paper compares them. The PNG goes
+//! through [`raster::Raster`], which draws text and wide lines properly where plotters'
+//! bitmap backend does not.
+
+mod raster;
 
 use flexarm::sim::output::{write_atomic, Trajectory};
 use image::ImageEncoder as _;
@@ -187,7 +191,7 @@ fn save(dir: &Path, name: &str, caption: &str, panels: &[Panel]) -> Result<(), P
     }
     let mut pixels = vec![0u8; (SIZE.0 * SIZE.1 * 3) as usize];
     {
-        let area = BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area();
+        let area = raster::Raster::with_buffer(&mut pixels, SIZE).into_drawing_area();
         draw(&area, caption, panels).map_err(failed(&png_path))?;
     }
     let mut png = Vec::new();
