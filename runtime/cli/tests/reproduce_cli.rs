@@ -38,6 +38,29 @@ fn reproduce(out: &Path) {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
+/// Significant digits of the longest float literal in `text` (JSON or CSV), and it.
+fn most_digits(text: &str) -> (usize, String) {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '-' || c == '+'))
+        .filter(|t| t.contains(['.', 'e']) && t.parse::<f64>().is_ok())
+        .map(|t| {
+            let mantissa = t.split(['e', 'E']).next().unwrap_or_default();
+            let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+            let n = digits.trim_start_matches('0').trim_end_matches('0').len();
+            (n, t.to_string())
+        })
+        .max()
+        .unwrap_or_default()
+}
+
+/// The text of an SVG's text elements.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| t.split_once('>').map(|(_, r)| r))
+        .filter_map(|r| r.split_once("</text>").map(|(x, _)| x.trim().to_string()))
+        .collect()
+}
+
 fn without_wall(json: &str) -> serde_json::Value {
     let mut v: serde_json::Value = serde_json::from_str(json).expect("JSON");
     fn strip(v: &mut serde_json::Value) {
@@ -120,6 +143,53 @@ fn writes_every_file_and_repeats_exactly() {
             assert_eq!(x, y, "{fig}.{ext} differs between runs");
         }
     }
+    // Numbers rounded to what they mean: no float residue in any summary or trajectory.
+    let (digits, longest) = most_digits(&summary);
+    assert!(digits <= 12, "summary.json prints {longest}");
+    for (profile, run) in [
+        ("paper", "w-ann-dm5"),
+        ("improved", "ct-baseline-dm5"),
+        ("capture", "w-ann"),
+    ] {
+        for f in ["summary.json", "trajectory.csv"] {
+            let text = std::fs::read_to_string(a.join(profile).join(run).join(f)).expect("file");
+            let (digits, longest) = most_digits(&text);
+            assert!(digits <= 12, "{profile}/{run}/{f} prints {longest}");
+        }
+    }
+    // Tick labels never read "-0"; the modes figure plots deflections exactly when the
+    // trajectory has them.
+    for profile in ["paper", "improved", "capture"] {
+        for entry in std::fs::read_dir(a.join(profile).join("plots")).expect("plots") {
+            let path = entry.expect("entry").path();
+            if path.extension().is_some_and(|x| x == "svg") {
+                let svg = std::fs::read_to_string(&path).expect("svg");
+                for t in svg_texts(&svg) {
+                    if let Ok(v) = t.parse::<f64>() {
+                        assert!(!t.starts_with('-') || v < 0.0, "{}: {t}", path.display());
+                    }
+                }
+            }
+        }
+    }
+    let header = std::fs::read_to_string(a.join("paper/w-ann-dm5/trajectory.csv"))
+        .expect("trajectory")
+        .lines()
+        .next()
+        .expect("header")
+        .to_string();
+    let modes =
+        svg_texts(&std::fs::read_to_string(a.join("paper/plots/modes-dm5.svg")).expect("svg"));
+    let deflection = header.split(',').any(|c| c == "w2");
+    assert_eq!(
+        modes.iter().any(|t| t.contains("deflection w2")),
+        deflection,
+        "{modes:?}"
+    );
+    assert_eq!(
+        modes.iter().any(|t| t.contains("modal coordinate q21")),
+        !deflection
+    );
     let report = std::fs::read_to_string(a.join("report.md")).expect("report.md");
     assert!(
         report.contains("](paper/plots/tracking-dm5.png)"),
