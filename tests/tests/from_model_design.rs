@@ -3,7 +3,7 @@
 //! does not chatter and settles to 0.01 rad, with no per-run setting; and the vibration
 //! figures of summary.json (docs/model.md §10) agree with the trajectory they summarise.
 
-use flexarm::control::design::{Design, Designer, DesignRequest};
+use flexarm::control::design::{Design, DesignRequest, Designer};
 use flexarm::control::path::Path;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::Outcome;
@@ -17,7 +17,11 @@ fn run(file: &str) -> (Outcome, RunMetrics, Design) {
     let sc = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
     let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{file}: {e}"));
     let m = metrics(&o.trajectory, sc.run.payload, 0.0).unwrap_or_else(|e| panic!("{file}: {e}"));
-    let d = o.summary.design.clone().expect("a from-model run records its design");
+    let d = o
+        .summary
+        .design
+        .clone()
+        .expect("a from-model run records its design");
     (o, m, d)
 }
 
@@ -135,7 +139,10 @@ fn the_design_follows_its_rules() {
     assert!(close(soft_fast.kv[0], 5.0 * soft.kv[0]));
     let stiff_fast = Shen2023Ei100.design(&request(2e-4)).expect("design");
     assert!(close(stiff_fast.min_control_rate, stiff.min_control_rate));
-    assert!(Rigid2.design(&request(1e-3)).is_err(), "an all-rigid arm has no mode to design against");
+    assert!(
+        Rigid2.design(&request(1e-3)).is_err(),
+        "an all-rigid arm has no mode to design against"
+    );
 }
 
 /// summary.json's vibration figures against the trajectory's columns: the peak deflection is
@@ -162,7 +169,11 @@ fn vibration_figures_summarise_the_trajectory() {
             let row_peak = w.iter().fold(0.0f64, |a, x| a.max(x.abs()));
             assert!(v.peak_deflection[l] >= row_peak, "{file}: link {}", l + 1);
             // Control samples see at most a little more than the 100 Hz rows.
-            assert!(v.peak_deflection[l] <= 1.2 * row_peak + 1e-9, "{file}: link {}", l + 1);
+            assert!(
+                v.peak_deflection[l] <= 1.2 * row_peak + 1e-9,
+                "{file}: link {}",
+                l + 1
+            );
             assert!((v.peak_deflection_ratio[l] - v.peak_deflection[l] / length).abs() < 1e-15);
         }
         assert_eq!(

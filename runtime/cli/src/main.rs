@@ -245,6 +245,15 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         s.evaluations,
         out.display()
     );
+    if let Some(v) = s.vibration.as_ref().filter(|v| !v.valid) {
+        let worst = v.peak_deflection_ratio.iter().copied().fold(0.0, f64::max);
+        eprintln!(
+            "warning: {}: a link deflected by {:.1} % of its length (peak |w|/l {worst:.3} > {}): outside the small-deflection model's validity (docs/model.md §10); summary.json has valid = false",
+            path.display(),
+            100.0 * worst,
+            v.validity_limit
+        );
+    }
     ExitCode::SUCCESS
 }
 

@@ -70,9 +70,9 @@ fn judged(met: bool, runs: &[&RunMetrics]) -> Status {
 
 /// The largest peak |w|/l of a run's links, 0 without figures.
 fn worst_ratio(m: &RunMetrics) -> f64 {
-    m.vibration
-        .as_ref()
-        .map_or(0.0, |v| v.peak_deflection_ratio.iter().copied().fold(0.0, f64::max))
+    m.vibration.as_ref().map_or(0.0, |v| {
+        v.peak_deflection_ratio.iter().copied().fold(0.0, f64::max)
+    })
 }
 
 /// Runs of one profile (or one stiffness of the study) by run name.
@@ -92,15 +92,26 @@ fn verdicts(get: &Runs) -> [(String, Status); 5] {
     let not_run = || ("not run".to_string(), Status::NotRun);
     let one = match get("w-ann-dm5") {
         Some(m) => (
-            format!("settles {}, overshoot {:.1} %", fmt_opt(m.mass_settle_s), 100.0 * m.mass_overshoot),
+            format!(
+                "settles {}, overshoot {:.1} %",
+                fmt_opt(m.mass_settle_s),
+                100.0 * m.mass_overshoot
+            ),
             judged(m.mass_settle_s.is_some_and(|t| t < 0.5), &[m]),
         ),
         None => not_run(),
     };
     let two = match (get("w-ann-dm0.5"), get("ann-dm0.5")) {
         (Some(w), Some(a)) => (
-            format!("W-ANN {} / ANN {}", fmt_t(w.worst_track_settle()), fmt_t(a.worst_track_settle())),
-            judged(w.worst_track_settle() <= 1.5 && a.worst_track_settle() <= 1.5, &[w, a]),
+            format!(
+                "W-ANN {} / ANN {}",
+                fmt_t(w.worst_track_settle()),
+                fmt_t(a.worst_track_settle())
+            ),
+            judged(
+                w.worst_track_settle() <= 1.5 && a.worst_track_settle() <= 1.5,
+                &[w, a],
+            ),
         ),
         _ => not_run(),
     };
@@ -302,7 +313,11 @@ fn stiffness_study(p: &Profile) -> String {
             d.separation,
             d.inverse_dynamics,
             d.min_control_rate,
-            if runs.iter().all(|m| valid(m)) { "yes" } else { "no" },
+            if runs.iter().all(|m| valid(m)) {
+                "yes"
+            } else {
+                "no"
+            },
         );
         for (text, status) in verdicts(&get) {
             let _ = write!(r, " {text} — **{}** |", status.label());

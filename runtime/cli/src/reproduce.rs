@@ -137,7 +137,10 @@ fn execute(job: &Job, out: &Path) -> Done {
     m.events = event_metrics(&o.trajectory, &o.summary).map_err(metrics_failed)?;
     m.vibration = o.summary.vibration.clone();
     m.design = o.summary.design.clone();
-    m.estimated = o.summary.controller_counters.contains_key("estimator_updates");
+    m.estimated = o
+        .summary
+        .controller_counters
+        .contains_key("estimator_updates");
     Ok((m, Columns::from(&o.trajectory)))
 }
 

@@ -4,7 +4,7 @@
 use std::path::Path;
 use std::process::Command;
 
-const RUNS: [&str; 7] = [
+const RUNS: [&str; 8] = [
     "ann-dm0.5",
     "ann-dm5",
     "ct-baseline-dm5",
@@ -12,9 +12,15 @@ const RUNS: [&str; 7] = [
     "lqr-off-dm5",
     "w-ann-dm0.5",
     "w-ann-dm5",
+    "w-dm5",
 ];
 const CAPTURE_RUNS: [&str; 4] = ["ann", "computed-torque", "w-ann", "w-ann-no-detection"];
-const KEYS: [&str; 9] = [
+const KEYS: [&str; 14] = [
+    "peak_deflection_ratio",
+    "payload_error_rms",
+    "residual_vibration_rms",
+    "torque_rate_rms",
+    "valid",
     "mass_settle_s",
     "mass_overshoot",
     "track_settle_s",

@@ -58,7 +58,8 @@ pub struct Design {
     pub omega_path: f64,
     /// Lowest held-joint mode along the path at the nominal payload (rad/s).
     pub omega_first_mode: f64,
-    /// Highest free (joints unactuated) mode along the path (rad/s).
+    /// Highest held-joint or free (joints unactuated) mode along the path (rad/s), from
+    /// `dynamics::modal_analysis` (faer).
     pub omega_max_mode: f64,
     /// Slow-loop bandwidth ω_c = √(ω_path ω₁) (rad/s).
     pub omega_slow: f64,
@@ -90,6 +91,9 @@ pub enum DesignError {
     /// The model could not be evaluated along the path.
     #[error("the model is singular along the path: {0}")]
     Plant(#[from] PlantError),
+    /// The modal analysis failed along the path.
+    #[error("the modal analysis failed along the path: {0}")]
+    Modes(String),
     /// The path does not move (no frequency to design against).
     #[error("the desired path does not move over the run, so it sets no bandwidth")]
     StillPath,
@@ -146,10 +150,12 @@ pub fn design<
             }
         }
         previous_acc = Some(acc);
-        let held = model.held_joint_frequencies(&mut ws, &theta)?;
-        omega_1 = omega_1.min(held[0]);
+        let modal = model
+            .modal_analysis(&mut ws, &theta)
+            .map_err(|e| DesignError::Modes(e.to_string()))?;
+        omega_1 = omega_1.min(modal.held.frequencies[0]);
+        omega_max = omega_max.max(modal.held.highest().max(modal.free.highest()));
         let sp = model.singular_perturbation(&mut ws, &theta, &[0.0; NR])?;
-        omega_max = omega_max.max(free_frequencies::<M, N, NR, NF>(&sp)?);
         for i in 0..NR {
             m_max[i] = m_max[i].max(sp.m_rr[(i, i)]);
             j_min[i] = j_min[i].min(1.0 / sp.n_rr[(i, i)]);
@@ -258,19 +264,6 @@ impl Design {
         };
         Ok(vec![p; joints])
     }
-}
-
-/// Highest frequency of the modes with the joints free (zero torque):
-/// K_ff v = ω² S v, S = M*ff − M*fr M*rr⁻¹ M*rf = N̄ff⁻¹.
-fn free_frequencies<M: GeneratedModel<N>, const N: usize, const NR: usize, const NF: usize>(
-    sp: &crate::dynamics::joint_space::SingularPerturbation<NR, NF>,
-) -> Result<f64, PlantError> {
-    // ω² are the eigenvalues of N̄ff K (similar to the symmetric K^½ N̄ff K^½).
-    let k: Vec<f64> = (0..NF).map(|i| M::STIFFNESS[M::BASE + NR + i]).collect();
-    let a = DMatrix::from_fn(NF, NF, |i, j| k[i].sqrt() * sp.n_ff[(i, j)] * k[j].sqrt());
-    Ok(a.symmetric_eigenvalues()
-        .iter()
-        .fold(0.0f64, |w, x| w.max(x.max(0.0).sqrt())))
 }
 
 /// Q = diag(K̃, N̄ff⁻¹ diagonal) (the fast subsystem's potential and kinetic energy in L) and

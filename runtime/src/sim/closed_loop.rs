@@ -6,8 +6,8 @@
 use super::engine::{run_with, Control, Driver, Failure, Outcome, Progress, RunConfig, SimError};
 use super::open_loop::OpenLoop;
 use super::vibration::{Vibration, VibrationMonitor};
-use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
 use crate::control::composite::{CompositeController, Diagnostics, Measurement};
+use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
 use crate::dynamics::plant::{Disturbance, Plant};
 use crate::model::GeneratedModel;
@@ -182,7 +182,12 @@ impl<
         let mut c = per_joint(&["theta{}_d", "theta{}_r", "e{}", "s{}"]);
         c.push("m_hat".into());
         c.extend(per_joint(&["f_hat{}", "f{}", "tau_slow{}", "tau_fast{}"]));
-        c.extend(self.deflection.links().iter().map(|l| format!("w{}", l + 1)));
+        c.extend(
+            self.deflection
+                .links()
+                .iter()
+                .map(|l| format!("w{}", l + 1)),
+        );
         c.extend(
             M::COORDINATES[M::BASE + NR..]
                 .iter()

@@ -2,10 +2,10 @@
 //! [`Driver`] choosing the torques at each sample (zero-order hold), the integrator between
 //! samples, and the typed trajectory and summary that come out.
 
-use super::vibration::Vibration;
 use super::events::{self, Event};
 use super::open_loop::Input;
 use super::output::{Summary, Trajectory};
+use super::vibration::Vibration;
 use crate::control::composite::ControlError;
 use crate::control::settings::ControllerSettings;
 use crate::dynamics::plant::{mass_matrix, Disturbance, Plant, PlantError, PlantWorkspace};

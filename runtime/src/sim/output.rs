@@ -435,6 +435,8 @@ mod tests {
             final_zeta: vec![-0.0, 1e300],
             controller_counters: BTreeMap::from([("updates".to_string(), u64::MAX)]),
             controller_marks: BTreeMap::from([("detections".to_string(), vec![3.0 + 0.009])]),
+            vibration: None,
+            design: None,
             momentum_reference: None,
             exchanged: [0.0; 3],
             wall_s: 0.123_456_789_012_345,
