@@ -173,6 +173,7 @@ impl<'a> Line<'a> {
 struct Panel<'a> {
     title: String,
     y_label: String,
+    x_label: &'static str,
     lines: Vec<Line<'a>>,
     window: Option<(f64, f64)>,
     fit_from: Option<f64>,
@@ -183,6 +184,7 @@ impl<'a> Panel<'a> {
         Panel {
             title: title.into(),
             y_label: y_label.into(),
+            x_label: "t (s)",
             lines,
             window: None,
             fit_from: None,
@@ -634,7 +636,7 @@ fn draw_panel<DB: DrawingBackend>(
         .build_cartesian_2d(Axis::new(t0..t1, &x_ticks), Axis::new(y0..y1, &y_ticks))?;
     chart
         .configure_mesh()
-        .x_desc("t (s)")
+        .x_desc(panel.x_label)
         .y_desc(y_ticks.axis_label(&panel.y_label))
         .x_label_formatter(&x_format)
         .y_label_formatter(&y_format)
@@ -1121,6 +1123,126 @@ fn event_figures<'a>(
         panels,
     });
     figures
+}
+
+/// The stiffness study's figure (`claims-vs-stiffness`): each claim's metric at EI × 1, 10,
+/// 100 against log₁₀ of the factor, from the runs' metrics (`study`: run name → metrics).
+pub fn study_figure(
+    dir: &Path,
+    study: &BTreeMap<String, crate::metrics::RunMetrics>,
+) -> Result<Vec<String>, PlotError> {
+    let factors = crate::report::study_factors(study);
+    let x: Vec<f64> = factors.iter().map(|f| f64::from(*f).log10()).collect();
+    let series = |run: &str, f: &dyn Fn(&crate::metrics::RunMetrics) -> f64| -> Vec<f64> {
+        factors
+            .iter()
+            .map(|k| study.get(&format!("ei{k}-{run}")).map_or(f64::NAN, f))
+            .collect()
+    };
+    let duration = 10.0;
+    let settle = |m: &crate::metrics::RunMetrics| m.worst_track_settle().min(duration);
+    let log_mode = |m: &crate::metrics::RunMetrics| {
+        m.rms_mode1_after_2s.last().map_or(f64::NAN, |q| q.log10())
+    };
+    let log_ratio = |m: &crate::metrics::RunMetrics| {
+        m.vibration.as_ref().map_or(f64::NAN, |v| {
+            v.peak_deflection_ratio
+                .iter()
+                .copied()
+                .fold(0.0, f64::max)
+                .log10()
+        })
+    };
+    let network = |m: &crate::metrics::RunMetrics| m.network_error_rms[1];
+    let data: Vec<(String, Vec<f64>)> = vec![
+        ("settle, W-ANN dm5".into(), series("w-ann-dm5", &settle)),
+        ("settle, ANN dm5".into(), series("ann-dm5", &settle)),
+        ("settle, W-ANN dm0.5".into(), series("w-ann-dm0.5", &settle)),
+        ("settle, ANN dm0.5".into(), series("ann-dm0.5", &settle)),
+        ("mode, W-ANN dm5".into(), series("w-ann-dm5", &log_mode)),
+        ("mode, ANN dm5".into(), series("ann-dm5", &log_mode)),
+        ("mode, LQR off dm5".into(), series("lqr-off-dm5", &log_mode)),
+        ("ratio, W-ANN dm5".into(), series("w-ann-dm5", &log_ratio)),
+        ("ratio, ANN dm5".into(), series("ann-dm5", &log_ratio)),
+        (
+            "ratio, LQR off dm5".into(),
+            series("lqr-off-dm5", &log_ratio),
+        ),
+        ("net, W-ANN dm5".into(), series("w-ann-dm5", &network)),
+        ("net, network off dm5".into(), series("w-dm5", &network)),
+    ];
+    let band = vec![2.0; x.len()];
+    let limit = vec![flexarm::sim::vibration::VALIDITY_LIMIT.log10(); x.len()];
+    let line = |i: usize, colour: RGBColor| Line {
+        label: data[i]
+            .0
+            .split_once(", ")
+            .map_or(data[i].0.clone(), |(_, r)| r.to_string()),
+        t: Cow::Borrowed(&x[..]),
+        y: Cow::Borrowed(&data[i].1[..]),
+        colour,
+        dashed: false,
+    };
+    let reference = |label: &str, y: &'_ [f64]| Line {
+        label: label.into(),
+        t: Cow::Owned(x.clone()),
+        y: Cow::Owned(y.to_vec()),
+        colour: RGBColor(90, 90, 90),
+        dashed: true,
+    };
+    fn panel<'a>(title: &str, y_label: &str, lines: Vec<Line<'a>>) -> Panel<'a> {
+        let mut p = Panel::new(title, y_label, lines);
+        p.x_label = "log₁₀(EI / EI of the paper)";
+        p
+    }
+    let figure = Figure {
+        name: "claims-vs-stiffness".into(),
+        caption: "stiffness study: the claims' metrics against EI (from-model design)".into(),
+        columns: 2,
+        panels: vec![
+            panel(
+                "claims 2, 3: tracking settles (0.01 rad; 10 = never)",
+                "s",
+                vec![
+                    line(0, COLOURS[0]),
+                    line(1, COLOURS[1]),
+                    line(2, COLOURS[2]),
+                    line(3, RUN_COLOURS[3]),
+                    reference("claim 3's W-ANN: ~2 s", &band),
+                ],
+            ),
+            panel(
+                "claims 3, 5: link-2 first-mode RMS after 2 s",
+                "log₁₀ m",
+                vec![
+                    line(4, COLOURS[0]),
+                    line(5, COLOURS[1]),
+                    line(6, RUN_COLOURS[4]),
+                ],
+            ),
+            panel(
+                "validity: worst link's peak |w|/l (limit 0.1)",
+                "log₁₀ ratio",
+                vec![
+                    line(7, COLOURS[0]),
+                    line(8, COLOURS[1]),
+                    line(9, RUN_COLOURS[4]),
+                    reference("validity limit", &limit),
+                ],
+            ),
+            panel(
+                "claim 4: RMS of f − f̂ after 2.5 s, ΔM = 5",
+                "N·m",
+                vec![line(10, COLOURS[0]), line(11, COLOURS[3])],
+            ),
+        ],
+    };
+    std::fs::create_dir_all(dir).map_err(|e| PlotError {
+        path: dir.display().to_string(),
+        message: e.to_string(),
+    })?;
+    save(dir, &figure)?;
+    Ok(vec![figure.name])
 }
 
 #[cfg(test)]

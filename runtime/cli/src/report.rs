@@ -467,3 +467,75 @@ fn varying_load(name: &str, p: &Profile) -> String {
     }
     r
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flexarm::sim::vibration::{Vibration, VALIDITY_LIMIT};
+
+    /// A run that settles at `settle` s with the network error `net` (before, after 2.5 s) and
+    /// link 2 bent to `ratio` of its length.
+    fn run(settle: f64, net: [f64; 2], ratio: f64) -> RunMetrics {
+        RunMetrics {
+            mass_settle_s: Some(0.1),
+            mass_overshoot: 0.0,
+            track_settle_s: vec![Some(settle); 2],
+            rms_error: vec![0.1; 2],
+            max_abs_error_last_2s: vec![0.001; 2],
+            max_abs_mode1_after_2s: vec![0.01; 2],
+            rms_mode1_after_2s: vec![0.01; 2],
+            rms_tau: vec![10.0; 2],
+            wall_s: 0.0,
+            events: Vec::new(),
+            vibration: Some(Vibration {
+                peak_deflection: vec![0.0, 2.5 * ratio],
+                peak_deflection_ratio: vec![0.0, ratio],
+                payload_error_rms: 0.0,
+                residual_vibration_rms: vec![0.0; 2],
+                torque_rate_rms: vec![0.0; 2],
+                valid: ratio <= VALIDITY_LIMIT,
+                validity_limit: VALIDITY_LIMIT,
+            }),
+            design: None,
+            estimated: true,
+            network_error_rms: net,
+        }
+    }
+
+    fn statuses(runs: &[(&str, RunMetrics)]) -> Vec<Status> {
+        let map: BTreeMap<String, RunMetrics> = runs
+            .iter()
+            .map(|(n, m)| (n.to_string(), m.clone()))
+            .collect();
+        verdicts(&|name: &str| map.get(name))
+            .into_iter()
+            .map(|(_, s)| s)
+            .collect()
+    }
+
+    #[test]
+    fn a_claim_met_on_a_run_outside_the_model_is_not_reproduced() {
+        let inside = statuses(&[("w-ann-dm5", run(1.0, [1.0, 0.1], 0.05))]);
+        let outside = statuses(&[("w-ann-dm5", run(1.0, [1.0, 0.1], 0.5))]);
+        assert_eq!(inside[0], Status::Reproduced);
+        assert_eq!(outside[0], Status::OutsideValidity);
+        assert_eq!(outside[1], Status::NotRun);
+    }
+
+    #[test]
+    fn claim_4_is_the_networks_only_when_the_network_off_run_does_worse() {
+        let on = run(1.0, [1.0, 0.1], 0.05);
+        let by_estimator = statuses(&[
+            ("w-ann-dm5", on.clone()),
+            ("w-dm5", run(1.0, [1.0, 0.15], 0.05)),
+        ]);
+        let by_network = statuses(&[
+            ("w-ann-dm5", on.clone()),
+            ("w-dm5", run(1.0, [1.0, 0.5], 0.05)),
+        ]);
+        let unjudged = statuses(&[("w-ann-dm5", on)]);
+        assert_eq!(by_estimator[3], Status::ByEstimator);
+        assert_eq!(by_network[3], Status::Reproduced);
+        assert_eq!(unjudged[3], Status::NotRun);
+    }
+}

@@ -2,8 +2,8 @@
 //! parallel, with per-run outputs, the metrics of the paper's claims and a report.
 
 use crate::metrics::{event_metrics, metrics, RunMetrics};
-use crate::plots::{profile_figures, Columns};
-use crate::report::report;
+use crate::plots::{profile_figures, study_figure, Columns};
+use crate::report::{report, STUDY};
 use flexarm::input::{number, InputError};
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::{RunConfig, SimError};
@@ -220,10 +220,12 @@ pub fn reproduce(
     let draw = |(profile, runs): (&String, &BTreeMap<String, (Columns, f64)>)| {
         let dir = out.join(profile).join("plots");
         let events = event_times.get(profile).map(Vec::as_slice);
-        (
-            profile.clone(),
-            profile_figures(&dir, profile, runs, events),
-        )
+        let drawn = if profile == STUDY {
+            study_figure(&dir, &all[profile])
+        } else {
+            profile_figures(&dir, profile, runs, events)
+        };
+        (profile.clone(), drawn)
     };
     let profiles: Vec<_> = trajectories.iter().collect();
     let mut figures: BTreeMap<String, Vec<String>> = BTreeMap::new();

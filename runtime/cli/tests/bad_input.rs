@@ -487,6 +487,57 @@ fn scenario_controller_gains_wrong_count() {
     );
 }
 
+/// The paper's W-ANN scenario on `model` with its gains left to the from-model design.
+fn designed_on(model: &str) -> String {
+    paper_with("lambda = [5.0, 5.0]\nkv = [10.0, 10.0]\n", "")
+        .replacen("model = \"shen2023\"", &format!("model = \"{model}\""), 1)
+        .replacen(
+            "[controller]\n",
+            "[controller]\ndesign = \"from-model\"\n",
+            1,
+        )
+}
+
+#[test]
+fn scenario_controller_gains_missing() {
+    scenario_row(
+        "scenario_controller_gains_missing",
+        &paper_with("lambda = [5.0, 5.0]\n", ""),
+        &[
+            "controller.lambda",
+            "is required",
+            "design = \"from-model\"",
+        ],
+    );
+}
+
+#[test]
+fn scenario_design_rate_too_low() {
+    scenario_row(
+        "scenario_design_rate_too_low",
+        &designed_on("shen2023_ei100"),
+        &[
+            "control_rate",
+            "from-model design",
+            "at least",
+            "set control_rate = ",
+        ],
+    );
+}
+
+#[test]
+fn scenario_design_without_modes() {
+    scenario_row(
+        "scenario_design_without_modes",
+        &designed_on("rigid2").replacen(
+            "[controller.lqr]\nenabled = true",
+            "[controller.lqr]\nenabled = false",
+            1,
+        ),
+        &["controller.design", "no modes"],
+    );
+}
+
 #[test]
 fn scenario_controller_gain_negative() {
     scenario_row(

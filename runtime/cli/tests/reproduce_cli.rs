@@ -207,6 +207,19 @@ fn writes_every_file_and_repeats_exactly() {
     );
     // The capture profile has its own section, not a column of the paper's claims.
     assert!(report.contains("## Varying load: capture"), "{report}");
+    // The stiffness study: its own section, one row per stiffness, and its figure.
+    assert!(report.contains("## Stiffness study"), "{report}");
+    for factor in ["| 1 |", "| 10 |", "| 100 |"] {
+        assert!(report.contains(factor), "{report}");
+    }
+    assert!(
+        report.contains("](stiffness/plots/claims-vs-stiffness.png)"),
+        "{report}"
+    );
+    for ext in ["svg", "png"] {
+        let f = a.join(format!("stiffness/plots/claims-vs-stiffness.{ext}"));
+        assert!(std::fs::metadata(&f).expect("study figure").len() > 1000);
+    }
     let claims = report
         .lines()
         .find(|l| l.starts_with("| claim |"))

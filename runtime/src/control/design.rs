@@ -43,7 +43,7 @@ pub struct DesignRequest<'a> {
     pub path: &'a Path,
     /// Joints of the path.
     pub joints: usize,
-    /// Run duration (s): the path is sampled over it.
+    /// The scenario file's duration (s), before any shortening: the path is sampled over it.
     pub duration: f64,
     /// Control period of the scenario (s).
     pub period: f64,

@@ -103,7 +103,7 @@ pub(super) fn settings(
                     nominal_payload: nominal,
                     path: &path,
                     joints: shape.joints,
-                    duration: sc.run.duration,
+                    duration: sc.horizon,
                     period,
                 })
                 .map_err(|e| ck.error("controller.design", e.to_string()))?,

@@ -46,6 +46,9 @@ pub struct Scenario {
     /// The run the file describes, open loop ([`Scenario::run_config`] adds the controller
     /// once the model's shape is known).
     pub run: RunConfig,
+    /// The file's duration (s), kept when the run is shortened: the from-model design samples
+    /// the path over it, so a shortened run has the same controller.
+    horizon: f64,
     controller: Option<RawController>,
     path: Option<RawPath>,
 }
@@ -142,6 +145,7 @@ impl Scenario {
                 events,
                 control: Control::OpenLoop(input),
             },
+            horizon: timing.duration,
             controller: raw.controller,
             path: raw.path,
         })
