@@ -218,7 +218,9 @@ fn closed_loop_scenario_through_the_binary() {
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).expect("trajectory.csv");
     let header = csv.lines().next().expect("header");
     assert!(
-        header.contains(",m_hat,") && header.ends_with("tau_fast2"),
+        header.contains(",m_hat,")
+            && header.contains(",tau_fast2,w1,w2,q11_residual,")
+            && header.ends_with(",q22_residual,ep"),
         "{header}"
     );
     assert_eq!(csv.lines().count(), 1 + 21);
