@@ -88,7 +88,7 @@ fn trajectory_has_the_controller_columns() {
     let csv = o.trajectory.to_csv();
     let header = csv.lines().next().expect("header");
     assert!(header.ends_with(
-        ",l0,payload,theta1_d,theta2_d,theta1_r,theta2_r,e1,e2,s1,s2,m_hat,f_hat1,f_hat2,f1,f2,tau_slow1,tau_slow2,tau_fast1,tau_fast2"
+        ",l0,payload,theta1_d,theta2_d,theta1_r,theta2_r,e1,e2,s1,s2,m_hat,f_hat1,f_hat2,f1,f2,tau_slow1,tau_slow2,tau_fast1,tau_fast2,w1,w2,q11_residual,q12_residual,q21_residual,q22_residual,ep"
     ));
     let first: Vec<f64> = csv
         .lines()

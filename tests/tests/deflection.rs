@@ -17,7 +17,7 @@
 //!   at seeded random and single-mode q: never short of the scan's peak by more than
 //!   max|w″|·Δx²/8, never above it by more than max|w‴|·Δx³/(9√3) (+ the scan's own shortfall),
 //!   its value within the parabola's interpolation error of w at its x, and for one mode short
-//!   by at most (βΔx)²/8 relative (the bound of runtime/src/dynamics/deflection.rs), with no
+//!   by at most (βΔx)²/8 relative (the bound of runtime/src/model/deflection.rs), with no
 //!   allocation;
 //! - the payload point: r_p(ζ) − r_p(ζ with q = 0) = Σᵢ R(αᵢ)·(0, wᵢ(lᵢ)) over the links, from
 //!   `mode_shape` (only clamped-free links contribute), to 1e-12 m; and on its own for the
@@ -27,7 +27,7 @@
 // Index loops read like the formulas they check.
 #![allow(clippy::needless_range_loop)]
 
-use flexarm::dynamics::deflection::{LinkDeflection, LinkPeak, STATIONS};
+use flexarm::model::deflection::{LinkDeflection, LinkPeak, STATIONS};
 use flexarm::model::Shape;
 use flexarm::GeneratedModel;
 use flexarm_codegen::model::{Boundary, Model};

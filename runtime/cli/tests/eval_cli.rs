@@ -1,7 +1,7 @@
 //! `flexarm eval`: stable JSON keys and shapes, values equal to the library's, and clear
 //! errors with exit code 2 for bad arguments.
 
-use flexarm::dynamics::deflection::{LinkDeflection, LinkPeak};
+use flexarm::model::deflection::{LinkDeflection, LinkPeak};
 use flexarm::GeneratedModel;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use std::process::{Command, Output};

@@ -2,7 +2,7 @@
 //! (`flexarm eval`), for cross-checks against other derivations.
 
 use super::GeneratedModel;
-use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
+use crate::model::deflection::{LinkDeflection, LinkPeak};
 use serde::Serialize;
 
 /// The matrices at one state. Key names are a stable interface.

@@ -1,6 +1,7 @@
 //! The interface every generated model crate provides, as a typed trait over its dimension
 //! ([`GeneratedModel`]), and the model's [`Shape`]; the bottom of the runtime's layers.
 
+pub mod deflection;
 pub mod evaluation;
 
 /// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass, the

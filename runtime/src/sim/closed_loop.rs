@@ -7,9 +7,9 @@ use super::engine::{run_with, Control, Driver, Failure, Outcome, Progress, RunCo
 use super::open_loop::OpenLoop;
 use super::vibration::{Vibration, VibrationMonitor};
 use crate::control::composite::{CompositeController, Diagnostics, Measurement};
-use crate::dynamics::deflection::{LinkDeflection, LinkPeak};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
 use crate::dynamics::plant::{Disturbance, Plant};
+use crate::model::deflection::{LinkDeflection, LinkPeak};
 use crate::model::GeneratedModel;
 use crate::numerics::integrator::State;
 use nalgebra::SVector;
