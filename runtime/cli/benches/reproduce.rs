@@ -1,7 +1,7 @@
 //! `flexarm reproduce` end to end on two threads, with the figures, summary.json and report.md
-//! written to a temporary directory: the paper and improved profiles' fourteen 10 s runs
-//! (target < 10 s), and all three profiles, so the capture profile's share shows (target: it
-//! adds at most 30 %).
+//! written to a temporary directory: the paper and improved profiles' 10 s runs (target
+//! < 10 s), with the capture profile (target: it adds at most 30 %), and with the stiffness
+//! study as well (target: it adds at most 3 s).
 
 use std::path::Path;
 
@@ -27,4 +27,9 @@ fn reproduce_paper_and_improved(b: divan::Bencher) {
 #[divan::bench(sample_count = 10)]
 fn reproduce_with_capture(b: divan::Bencher) {
     b.bench_local(reproduce(&["paper", "improved", "capture"]));
+}
+
+#[divan::bench(sample_count = 10)]
+fn reproduce_with_stiffness_study(b: divan::Bencher) {
+    b.bench_local(reproduce(&["paper", "improved", "capture", "stiffness"]));
 }
