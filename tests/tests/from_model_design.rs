@@ -5,6 +5,7 @@
 
 use flexarm::control::design::{Design, DesignRequest, Designer};
 use flexarm::control::path::Path;
+use flexarm::model::GeneratedModel;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::Outcome;
 use flexarm::sim::vibration::VALIDITY_LIMIT;
@@ -159,7 +160,9 @@ fn vibration_figures_summarise_the_trajectory() {
         sc.run.shorten((4.0 * sc.run.control_rate) as usize);
         let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{file}: {e}"));
         let v = o.summary.vibration.as_ref().expect("figures");
-        let lengths = [2.0, 2.5];
+        let lengths = <Shen2023 as GeneratedModel<
+            { flexarm_registry::flexarm_model_shen2023::DOF },
+        >>::LINK_LENGTHS;
         for (l, length) in lengths.iter().enumerate() {
             let w: Vec<f64> = o
                 .trajectory
