@@ -15,6 +15,7 @@ mod raster;
 
 use flexarm::sim::output::{write_atomic, Trajectory};
 use image::ImageEncoder as _;
+use plotters::coord::cartesian::Cartesian2d;
 use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -485,19 +486,34 @@ fn register_font() {
     });
 }
 
-/// The legend: each distinct entry of the figure once, as (label, colour, dashed).
-fn legend_entries(figure: &Figure) -> Vec<(String, RGBColor, bool)> {
-    let mut entries: Vec<(String, RGBColor, bool)> = Vec::new();
+/// How a legend entry's 24 px swatch shows its curve.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Swatch {
+    Line,
+    Dashed,
+}
+
+/// A legend entry: label, colour, swatch.
+type LegendEntry = (String, RGBColor, Swatch);
+
+/// The legend: each distinct entry of the figure once.
+fn legend_entries(figure: &Figure) -> Vec<LegendEntry> {
+    let mut entries: Vec<LegendEntry> = Vec::new();
     for line in figure.panels.iter().flat_map(|p| &p.lines) {
         if !entries.iter().any(|e| e.0 == line.label) {
-            entries.push((line.label.clone(), line.colour, line.dashed));
+            let swatch = if line.dashed {
+                Swatch::Dashed
+            } else {
+                Swatch::Line
+            };
+            entries.push((line.label.clone(), line.colour, swatch));
         }
     }
     entries
 }
 
 /// Legend rows within `width` px: each entry a 24 px swatch, a gap and its label.
-fn legend_rows(entries: &[(String, RGBColor, bool)], width: u32) -> Vec<Vec<usize>> {
+fn legend_rows(entries: &[LegendEntry], width: u32) -> Vec<Vec<usize>> {
     let mut rows: Vec<Vec<usize>> = vec![Vec::new()];
     let mut used = 0.0;
     for (i, (label, _, _)) in entries.iter().enumerate() {
@@ -518,24 +534,27 @@ fn legend_entry_width(label: &str) -> f64 {
     24.0 + 6.0 + 1.2 * text_width(label, LEGEND_SIZE) + 22.0
 }
 
+/// Height of a figure (px): caption, `legend_rows` rows of legend, `body` px of panels.
+fn frame_height(legend_rows: usize, body: u32) -> u32 {
+    CAPTION_HEIGHT + LEGEND_ROW * legend_rows as u32 + 8 + body
+}
+
 /// Figure height (px): caption, legend, and at least two rows of panels.
 fn height(figure: &Figure, legend_rows: usize) -> u32 {
     let rows = figure.panels.len().div_ceil(figure.columns.max(1)) as u32;
-    CAPTION_HEIGHT + LEGEND_ROW * legend_rows as u32 + 8 + ROW_HEIGHT * rows.max(2)
+    frame_height(legend_rows, ROW_HEIGHT * rows.max(2))
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, figure: &Figure) -> Result<(), String>
-where
-    DB::ErrorType: 'static,
-{
-    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    root.fill(&WHITE).map_err(err)?;
-    let root = root
-        .titled(&figure.caption, ("sans-serif", CAPTION_SIZE))
-        .map_err(err)?;
-    // The legend, above the panels.
-    let entries = legend_entries(figure);
-    let rows = legend_rows(&entries, WIDTH);
+/// Fills the figure white, draws the caption and below it the legend, and returns the area
+/// left for the panels.
+fn frame<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    caption: &str,
+    entries: &[LegendEntry],
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    root.fill(&WHITE)?;
+    let root = root.titled(caption, ("sans-serif", CAPTION_SIZE))?;
+    let rows = legend_rows(entries, WIDTH);
     let (legend, body) = root.split_vertically(LEGEND_ROW * rows.len() as u32 + 8);
     let font = TextStyle::from(("sans-serif", LEGEND_SIZE).into_font())
         .pos(Pos::new(HPos::Left, VPos::Center));
@@ -544,25 +563,31 @@ where
         let mut x = ((f64::from(WIDTH) - row_width) / 2.0).max(8.0) as i32;
         let y = (LEGEND_ROW * r as u32 + LEGEND_ROW / 2) as i32;
         for &i in row {
-            let (label, colour, dashed) = &entries[i];
+            let (label, colour, swatch) = &entries[i];
             let style = colour.stroke_width(STROKE);
-            if *dashed {
-                for (a, b) in [(0, 9), (15, 24)] {
-                    legend
-                        .draw(&PathElement::new(vec![(x + a, y), (x + b, y)], style))
-                        .map_err(err)?;
+            match swatch {
+                Swatch::Dashed => {
+                    for (a, b) in [(0, 9), (15, 24)] {
+                        legend.draw(&PathElement::new(vec![(x + a, y), (x + b, y)], style))?;
+                    }
                 }
-            } else {
-                legend
-                    .draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))
-                    .map_err(err)?;
+                Swatch::Line => {
+                    legend.draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))?;
+                }
             }
-            legend
-                .draw(&Text::new(label.clone(), (x + 30, y), font.clone()))
-                .map_err(err)?;
+            legend.draw(&Text::new(label.clone(), (x + 30, y), font.clone()))?;
             x += legend_entry_width(label) as i32;
         }
     }
+    Ok(body)
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, figure: &Figure) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let body = frame(root, &figure.caption, &legend_entries(figure)).map_err(err)?;
     let columns = figure.columns.max(1);
     let areas = body.split_evenly((figure.panels.len().div_ceil(columns), columns));
     let panel_width = WIDTH / columns as u32;
@@ -570,6 +595,55 @@ where
         draw_panel(area, panel, panel_width).map_err(err)?;
     }
     root.present().map_err(err)
+}
+
+/// `lo..hi` with room around the curves: 8 % of the span each side; a flat range (a frozen
+/// estimate, identical runs' difference) 5 % of its magnitude, or 1 around 0.
+fn padded(lo: f64, hi: f64) -> (f64, f64) {
+    let scale = hi.abs().max(lo.abs());
+    let pad = if hi - lo > 1e-9 * scale {
+        0.08 * (hi - lo)
+    } else if scale > 0.0 {
+        0.05 * scale
+    } else {
+        1.0
+    };
+    (lo - pad, hi + pad)
+}
+
+/// A panel's chart: both axes [`Axis`].
+type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<Axis, Axis>>;
+
+/// A panel's chart on `area` with its title and mesh: each axis given as (ticks, range,
+/// label), its mesh lines and labels exactly the ticks, its label with their power of ten.
+fn panel_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    (x_ticks, x_range, x_label): (&Ticks, std::ops::Range<f64>, &str),
+    (y_ticks, y_range, y_label): (&Ticks, std::ops::Range<f64>, &str),
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let x_format = |v: &f64| x_ticks.label(*v);
+    let y_format = |v: &f64| y_ticks.label(*v);
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", TITLE_SIZE))
+        .margin_top(4)
+        .margin_bottom(6)
+        .margin_left(8)
+        .margin_right(right_margin(x_ticks))
+        .x_label_area_size(40)
+        .y_label_area_size(y_label_area(y_ticks))
+        .build_cartesian_2d(Axis::new(x_range, x_ticks), Axis::new(y_range, y_ticks))?;
+    chart
+        .configure_mesh()
+        .x_desc(x_ticks.axis_label(x_label))
+        .y_desc(y_ticks.axis_label(y_label))
+        .x_label_formatter(&x_format)
+        .y_label_formatter(&y_format)
+        .label_style(("sans-serif", LABEL_SIZE))
+        .axis_desc_style(("sans-serif", LABEL_SIZE))
+        .bold_line_style(RGBColor(200, 200, 200).stroke_width(1))
+        .draw()?;
+    Ok(chart)
 }
 
 fn draw_panel<DB: DrawingBackend>(
@@ -611,39 +685,15 @@ fn draw_panel<DB: DrawingBackend>(
     if !lo.is_finite() {
         (lo, hi) = (-1.0, 1.0);
     }
-    // A flat curve (a frozen estimate, identical runs' difference) gets a range around it.
-    let scale = hi.abs().max(lo.abs());
-    let pad = if hi - lo > 1e-9 * scale {
-        0.08 * (hi - lo)
-    } else if scale > 0.0 {
-        0.05 * scale
-    } else {
-        1.0
-    };
-    let (y0, y1) = (lo - pad, hi + pad);
+    let (y0, y1) = padded(lo, hi);
     let x_ticks = ticks(t0, t1, (width / 64) as usize);
     let y_ticks = ticks(y0, y1, 7);
-    let x_format = |v: &f64| x_ticks.label(*v);
-    let y_format = |v: &f64| y_ticks.label(*v);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&panel.title, ("sans-serif", TITLE_SIZE))
-        .margin_top(4)
-        .margin_bottom(6)
-        .margin_left(8)
-        .margin_right(right_margin(&x_ticks))
-        .x_label_area_size(40)
-        .y_label_area_size(y_label_area(&y_ticks))
-        .build_cartesian_2d(Axis::new(t0..t1, &x_ticks), Axis::new(y0..y1, &y_ticks))?;
-    chart
-        .configure_mesh()
-        .x_desc(panel.x_label)
-        .y_desc(y_ticks.axis_label(&panel.y_label))
-        .x_label_formatter(&x_format)
-        .y_label_formatter(&y_format)
-        .label_style(("sans-serif", LABEL_SIZE))
-        .axis_desc_style(("sans-serif", LABEL_SIZE))
-        .bold_line_style(RGBColor(200, 200, 200).stroke_width(1))
-        .draw()?;
+    let mut chart = panel_chart(
+        area,
+        &panel.title,
+        (&x_ticks, t0..t1, panel.x_label),
+        (&y_ticks, y0..y1, &panel.y_label),
+    )?;
     // Pixels per unit of y, for which curves hide which.
     let (_, plot_height) = chart.plotting_area().dim_in_pixel();
     let px_per_unit = f64::from(plot_height) / (y1 - y0);
@@ -675,28 +725,60 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
+/// What [`save`] writes: a figure's file stem, its size, and its drawing on either backend.
+trait Drawing {
+    fn stem(&self) -> &str;
+    fn size(&self) -> (u32, u32);
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
+}
+
+impl Drawing for Figure<'_> {
+    fn stem(&self) -> &str {
+        &self.name
+    }
+
+    fn size(&self) -> (u32, u32) {
+        let rows = legend_rows(&legend_entries(self), WIDTH).len();
+        (WIDTH, height(self, rows))
+    }
+
+    fn draw_on<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        draw(root, self)
+    }
+}
+
+/// `dir` and its parents, created if missing.
+fn create_dir(dir: &Path) -> Result<(), PlotError> {
+    std::fs::create_dir_all(dir).map_err(|e| PlotError {
+        path: dir.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
 /// Draws the figure as SVG and PNG into `dir`, each file written atomically.
-fn save(dir: &Path, figure: &Figure) -> Result<(), PlotError> {
+fn save(dir: &Path, figure: &impl Drawing) -> Result<(), PlotError> {
     register_font();
-    let svg_path = dir.join(format!("{}.svg", figure.name));
-    let png_path = dir.join(format!("{}.png", figure.name));
+    let svg_path = dir.join(format!("{}.svg", figure.stem()));
+    let png_path = dir.join(format!("{}.png", figure.stem()));
     let failed = |path: &Path| {
         let path = path.display().to_string();
         move |message: String| PlotError { path, message }
     };
-    let size = (
-        WIDTH,
-        height(figure, legend_rows(&legend_entries(figure), WIDTH).len()),
-    );
+    let size = figure.size();
     let mut svg = String::new();
     {
         let area = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        draw(&area, figure).map_err(failed(&svg_path))?;
+        figure.draw_on(&area).map_err(failed(&svg_path))?;
     }
     let mut pixels = vec![0u8; (size.0 * size.1 * 3) as usize];
     {
         let area = raster::Raster::with_buffer(&mut pixels, size).into_drawing_area();
-        draw(&area, figure).map_err(failed(&png_path))?;
+        figure.draw_on(&area).map_err(failed(&png_path))?;
     }
     let mut png = Vec::new();
     image::codecs::png::PngEncoder::new(&mut png)
@@ -718,10 +800,7 @@ pub fn profile_figures(
     runs: &BTreeMap<String, (Columns, f64)>,
     events: Option<&[f64]>,
 ) -> Result<Vec<String>, PlotError> {
-    std::fs::create_dir_all(dir).map_err(|e| PlotError {
-        path: dir.display().to_string(),
-        message: e.to_string(),
-    })?;
+    create_dir(dir)?;
     let figures = match events {
         Some(events) => event_figures(profile, runs, events),
         None => paper_figures(profile, runs),
@@ -1237,10 +1316,7 @@ pub fn study_figure(
             ),
         ],
     };
-    std::fs::create_dir_all(dir).map_err(|e| PlotError {
-        path: dir.display().to_string(),
-        message: e.to_string(),
-    })?;
+    create_dir(dir)?;
     save(dir, &figure)?;
     Ok(vec![figure.name])
 }
@@ -1398,7 +1474,7 @@ mod tests {
     }
 
     /// The text of an SVG's text elements.
-    fn texts(svg: &str) -> Vec<String> {
+    pub(super) fn texts(svg: &str) -> Vec<String> {
         svg.split("<text")
             .skip(1)
             .filter_map(|t| t.split_once('>').map(|(_, r)| r))
