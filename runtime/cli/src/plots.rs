@@ -11,6 +11,7 @@
 //! last one. The PNG goes through [`raster::Raster`], which draws text and wide lines
 //! properly where plotters' bitmap backend does not.
 
+pub mod campaign;
 mod raster;
 
 use flexarm::sim::output::{write_atomic, Trajectory};
@@ -41,6 +42,10 @@ const LEGEND_SIZE: f64 = 14.0;
 const LEGEND_ROW: u32 = 20;
 /// Stroke width of a curve (px).
 const STROKE: u32 = 2;
+/// Marker radius at a campaign's grid points (px).
+const MARKER: u32 = 3;
+/// Opacity of a campaign's p5–p95 band.
+const BAND_ALPHA: f64 = 0.18;
 /// A curve within this many pixels of a later-drawn one everywhere is hidden by it.
 const COVERED_PX: f64 = 1.5;
 /// Seconds after which the tracking error's panels fit their y range (the start-up
@@ -491,6 +496,8 @@ fn register_font() {
 enum Swatch {
     Line,
     Dashed,
+    /// A line with a marker over a translucent band (a campaign's median and p5–p95).
+    Band,
 }
 
 /// A legend entry: label, colour, swatch.
@@ -573,6 +580,12 @@ fn frame<DB: DrawingBackend>(
                 }
                 Swatch::Line => {
                     legend.draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))?;
+                }
+                Swatch::Band => {
+                    let band = colour.mix(BAND_ALPHA).filled();
+                    legend.draw(&Rectangle::new([(x, y - 6), (x + 24, y + 6)], band))?;
+                    legend.draw(&PathElement::new(vec![(x, y), (x + 24, y)], style))?;
+                    legend.draw(&Circle::new((x + 12, y), MARKER, colour.filled()))?;
                 }
             }
             legend.draw(&Text::new(label.clone(), (x + 30, y), font.clone()))?;
