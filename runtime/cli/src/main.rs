@@ -11,6 +11,9 @@ use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
 use flexarm::sim::output::write_outputs;
 use flexarm_cli::reproduce::{self, ReproduceError};
+use flexarm_cli::sweep::campaign::Campaign;
+use flexarm_cli::sweep::manifest::Shard;
+use flexarm_cli::sweep::{merge, runner, SweepError};
 use std::io::{IsTerminal, Write as _};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -69,6 +72,10 @@ enum Command {
         #[arg(long, allow_hyphen_values = true, value_parser = number)]
         duration: Option<f64>,
     },
+    /// Run a campaign (campaigns/*.toml: grids and Monte-Carlo dispersions of scenario fields,
+    /// per variant) on all cores: DIR/runs.csv (one row per run), DIR/summary.json
+    /// (percentiles per variant and axis bin), DIR/plots/; resumes an interrupted sweep.
+    Sweep(SweepArgs),
     /// Simulate a scenario file; writes DIR/trajectory.csv and DIR/summary.json.
     Simulate {
         /// Scenario file (TOML), e.g. scenarios/open-loop/sinusoid.toml.
@@ -77,6 +84,49 @@ enum Command {
         #[arg(long)]
         out: Option<PathBuf>,
     },
+}
+
+#[derive(clap::Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+struct SweepArgs {
+    #[command(subcommand)]
+    command: Option<SweepCommand>,
+    /// Campaign file (TOML), e.g. campaigns/payload.toml.
+    #[arg(required = true)]
+    campaign: Option<PathBuf>,
+    /// Output directory (created if missing; an interrupted sweep into it resumes).
+    #[arg(long, required = true)]
+    out: Option<PathBuf>,
+    /// Run only shard I of N (0 ≤ I < N: runs whose index ≡ I mod N), e.g. an array job's
+    /// task; join the shards with `flexarm sweep merge`.
+    #[arg(long, default_value = "0/1", value_parser = shard)]
+    shard: Shard,
+    /// Worker threads [default: every core].
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    jobs: Option<u16>,
+    /// Also write every run's trajectory.csv and summary.json under DIR/runs/<index>/.
+    #[arg(long)]
+    keep_trajectories: bool,
+}
+
+#[derive(Subcommand)]
+enum SweepCommand {
+    /// Join the shard directories of one campaign into its whole result (runs.csv,
+    /// summary.json, plots/); refused unless every run is in exactly one shard and all share
+    /// the campaign's hash.
+    Merge {
+        /// The shards' --out directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output directory for the whole campaign.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// `--shard I/N`.
+fn shard(s: &str) -> Result<Shard, String> {
+    Shard::parse(s)
 }
 
 /// `--model`'s help: the registered models, from the registry `cargo xtask regenerate` writes.
@@ -122,7 +172,7 @@ fn unusable_out_dir(dir: &Path) -> Option<String> {
 /// clap's error (usage, unknown argument, invalid value) as one line: what is wrong, its
 /// tips and the usage of the command concerned.
 fn one_line_usage_error(e: &clap::Error) -> String {
-    let allowed = "allowed commands: eval, reproduce, simulate (flexarm --help)";
+    let allowed = "allowed commands: eval, reproduce, simulate, sweep (flexarm --help)";
     if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
         // A bare `flexarm`: clap would print the whole help.
         return format!("no command given; {allowed}");
@@ -157,7 +207,7 @@ fn one_line_usage_error(e: &clap::Error) -> String {
     // The command, when the first argument names one (there are no global options).
     let named = std::env::args()
         .nth(1)
-        .filter(|a| ["eval", "reproduce", "simulate"].contains(&a.as_str()));
+        .filter(|a| ["eval", "reproduce", "simulate", "sweep"].contains(&a.as_str()));
     match (e.kind(), named, usage) {
         (ErrorKind::InvalidSubcommand | ErrorKind::MissingSubcommand, _, _) => {
             format!("{message}; {allowed}")
@@ -168,13 +218,20 @@ fn one_line_usage_error(e: &clap::Error) -> String {
             cli.build();
             match cli.find_subcommand_mut(&sub) {
                 Some(c) => {
+                    // A command with subcommands has one usage line per form.
                     let u = c.render_usage().to_string();
-                    format!("{message}; {}", u.trim().replacen("Usage: ", "usage: ", 1))
+                    let forms: Vec<&str> = u.lines().map(str::trim).collect();
+                    format!(
+                        "{message}; {}",
+                        forms.join(" or ").replacen("Usage: ", "usage: ", 1)
+                    )
                 }
                 None => message,
             }
         }
-        _ => format!("{message}; usage: flexarm eval|reproduce|simulate ... (flexarm --help)"),
+        _ => {
+            format!("{message}; usage: flexarm eval|reproduce|simulate|sweep ... (flexarm --help)")
+        }
     }
 }
 
@@ -315,6 +372,91 @@ fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
     }
 }
 
+/// The exit code of a sweep's or a merge's error, with its line on stderr.
+fn sweep_failed(e: &SweepError) -> ExitCode {
+    eprintln!("error: {e}");
+    match e {
+        SweepError::Input(_) | SweepError::Refused(_) => ExitCode::from(2),
+        SweepError::Output(_) | SweepError::Plot(_) => ExitCode::from(1),
+    }
+}
+
+fn sweep(args: SweepArgs) -> ExitCode {
+    if let Some(SweepCommand::Merge { dirs, out }) = args.command {
+        if let Some(why) = unusable_out_dir(&out) {
+            return bad_argument(
+                "--out",
+                &out,
+                &why,
+                "give a directory for the merged results (created if missing)",
+            );
+        }
+        return match merge::merge(&dirs, &out) {
+            Ok((runs, figures)) => {
+                eprintln!(
+                    "merged {} shards: {runs} runs, {} figures; wrote {}",
+                    dirs.len(),
+                    figures.len(),
+                    out.display()
+                );
+                ExitCode::SUCCESS
+            }
+            Err(e) => sweep_failed(&e),
+        };
+    }
+    let (Some(path), Some(out)) = (args.campaign, args.out) else {
+        eprintln!("error: flexarm sweep needs CAMPAIGN and --out DIR; usage: flexarm sweep CAMPAIGN --out DIR [--shard I/N] [--jobs K]");
+        return ExitCode::from(2);
+    };
+    if let Some(why) = unusable_out_dir(&out) {
+        return bad_argument(
+            "--out",
+            &out,
+            &why,
+            "give a directory for runs.csv, summary.json and plots/ (created if missing)",
+        );
+    }
+    let campaign = match Campaign::from_file(&path) {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let jobs = args.jobs.map_or_else(
+        || std::thread::available_parallelism().map_or(1, |n| n.get()),
+        usize::from,
+    );
+    let options = runner::Options {
+        out: out.clone(),
+        shard: args.shard,
+        jobs,
+        keep_trajectories: args.keep_trajectories,
+        progress: std::io::stderr().is_terminal(),
+    };
+    let start = std::time::Instant::now();
+    match runner::sweep(&campaign, &options) {
+        Ok(f) => {
+            let resumed = if f.resumed > 0 {
+                format!(" ({} from the journal)", f.resumed)
+            } else {
+                String::new()
+            };
+            eprintln!(
+                "{}: {} runs{resumed} of shard {} in {:.1} s on {jobs} threads, {} failed; wrote {}",
+                path.display(),
+                f.runs,
+                args.shard,
+                start.elapsed().as_secs_f64(),
+                f.failures,
+                out.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => sweep_failed(&e),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -329,6 +471,7 @@ fn main() -> ExitCode {
     };
     match cli.command {
         Command::Simulate { scenario, out } => simulate(&scenario, out.as_deref()),
+        Command::Sweep(args) => sweep(args),
         Command::Reproduce {
             out,
             scenarios,

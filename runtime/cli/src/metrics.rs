@@ -3,6 +3,7 @@
 //! payload event of a run (the capture profile).
 
 use flexarm::control::design::Design;
+use flexarm::sim::engine::Outcome;
 use flexarm::sim::output::{Summary, Trajectory};
 use flexarm::sim::vibration::Vibration;
 use serde::Serialize;
@@ -148,6 +149,21 @@ pub fn event_metrics(
         });
     }
     Ok(out)
+}
+
+/// Every metric of a finished closed-loop run with true initial payload `payload`: the
+/// claims', the payload events', the vibration figures and the design (what `reproduce` and
+/// `sweep` report).
+pub fn run_metrics(o: &Outcome, payload: f64) -> Result<RunMetrics, MetricsError> {
+    let mut m = metrics(&o.trajectory, payload, o.summary.wall_s)?;
+    m.events = event_metrics(&o.trajectory, &o.summary)?;
+    m.vibration = o.summary.vibration.clone();
+    m.design = o.summary.design.clone();
+    m.estimated = o
+        .summary
+        .controller_counters
+        .contains_key("estimator_updates");
+    Ok(m)
 }
 
 /// Why a trajectory has no metrics.

@@ -1,7 +1,7 @@
 //! `flexarm reproduce`: every run of every profile under `scenarios/` (paper, improved), in
 //! parallel, with per-run outputs, the metrics of the paper's claims and a report.
 
-use crate::metrics::{event_metrics, metrics, RunMetrics};
+use crate::metrics::{run_metrics, RunMetrics};
 use crate::plots::{profile_figures, study_figure, Columns};
 use crate::report::{report, STUDY};
 use flexarm::input::{number, InputError};
@@ -133,14 +133,7 @@ fn execute(job: &Job, out: &Path) -> Done {
         file: job.file.clone(),
         source,
     };
-    let mut m = metrics(&o.trajectory, job.payload, o.summary.wall_s).map_err(metrics_failed)?;
-    m.events = event_metrics(&o.trajectory, &o.summary).map_err(metrics_failed)?;
-    m.vibration = o.summary.vibration.clone();
-    m.design = o.summary.design.clone();
-    m.estimated = o
-        .summary
-        .controller_counters
-        .contains_key("estimator_updates");
+    let m = run_metrics(&o, job.payload).map_err(metrics_failed)?;
     Ok((m, Columns::from(&o.trajectory)))
 }
 

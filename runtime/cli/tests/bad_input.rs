@@ -1069,7 +1069,7 @@ fn cli_no_command() {
         2,
         &[
             "no command given",
-            "allowed commands: eval, reproduce, simulate",
+            "allowed commands: eval, reproduce, simulate, sweep",
         ],
     );
 }
@@ -1084,7 +1084,7 @@ fn cli_unknown_command() {
         &[
             "unrecognized subcommand 'simulat'",
             "simulate",
-            "allowed commands: eval, reproduce, simulate",
+            "allowed commands: eval, reproduce, simulate, sweep",
         ],
     );
 }
@@ -1640,6 +1640,410 @@ fn cli_eval_stdout_unwritable() {
         &["cannot write the result to stdout"],
         dir.path(),
         &[],
+    );
+}
+
+/// A campaign over the paper's W-ANN scenario (written beside it as `scenario.toml`): a
+/// payload grid, which each row edits.
+const CAMPAIGN: &str = r#"description = "bad-input base"
+seed = 1
+
+[[variants]]
+name = "W-ANN"
+scenario = "scenario.toml"
+
+[[axes]]
+field = "plant.payload"
+values = [1.0, 6.0]
+"#;
+
+/// The base campaign with one edit, asserting that the edit applies.
+fn campaign_with(from: &str, to: &str) -> String {
+    assert!(CAMPAIGN.contains(from), "{from:?} not in the base campaign");
+    CAMPAIGN.replacen(from, to, 1)
+}
+
+/// `flexarm sweep campaign.toml --out out` on `text` beside the paper's W-ANN scenario
+/// (`scenario` replaces it when given); asserts exit code 2 and the needles.
+fn campaign_row(row: &str, text: &str, scenario: Option<&str>, needles: &[&str]) {
+    let scenario = scenario.map_or_else(|| paper_with("", ""), str::to_string);
+    cli_row(
+        row,
+        &|d| {
+            std::fs::write(d.join("campaign.toml"), text).expect("write campaign");
+            std::fs::write(d.join("scenario.toml"), &scenario).expect("write scenario");
+        },
+        &["sweep", "campaign.toml", "--out", "out"],
+        2,
+        needles,
+    );
+}
+
+#[test]
+fn campaign_missing_file() {
+    cli_row(
+        "campaign_missing_file",
+        &nothing,
+        &["sweep", "campaign.toml", "--out", "out"],
+        2,
+        &["campaign.toml: <file>: cannot read"],
+    );
+}
+
+#[test]
+fn campaign_unknown_key() {
+    campaign_row(
+        "campaign_unknown_key",
+        &campaign_with("seed = 1", "seed = 1\nruns = 5"),
+        None,
+        &["campaign.toml:3: runs: unknown field `runs`"],
+    );
+}
+
+#[test]
+fn campaign_no_variants() {
+    campaign_row(
+        "campaign_no_variants",
+        "variants = []\n",
+        None,
+        &["variants: needs at least one [[variants]]"],
+    );
+}
+
+#[test]
+fn campaign_duplicate_variant_name() {
+    campaign_row(
+        "campaign_duplicate_variant_name",
+        &campaign_with(
+            "[[axes]]",
+            "[[variants]]\nname = \"W-ANN\"\nscenario = \"scenario.toml\"\n\n[[axes]]",
+        ),
+        None,
+        &["variants[1].name", "names an earlier variant too"],
+    );
+}
+
+#[test]
+fn campaign_variant_without_scenario() {
+    campaign_row(
+        "campaign_variant_without_scenario",
+        &campaign_with("scenario = \"scenario.toml\"\n", ""),
+        None,
+        &["variants[0].scenario: is needed"],
+    );
+}
+
+#[test]
+fn campaign_scenario_missing() {
+    campaign_row(
+        "campaign_scenario_missing",
+        &campaign_with("scenario.toml", "nowhere.toml"),
+        None,
+        &["variants[0].scenario: cannot read scenario nowhere.toml"],
+    );
+}
+
+#[test]
+fn campaign_scenario_invalid() {
+    campaign_row(
+        "campaign_scenario_invalid",
+        CAMPAIGN,
+        Some(&paper_with("payload = 6.0", "payload = -6.0")),
+        &[
+            "variants[0].scenario: the scenario is invalid: scenario.toml:",
+            "plant.payload",
+        ],
+    );
+}
+
+#[test]
+fn campaign_open_loop_scenario() {
+    campaign_row(
+        "campaign_open_loop_scenario",
+        CAMPAIGN,
+        Some(GOOD),
+        &[
+            "variants[0]",
+            "is open-loop; a campaign compares closed-loop runs",
+        ],
+    );
+}
+
+#[test]
+fn campaign_unknown_field_path() {
+    campaign_row(
+        "campaign_unknown_field_path",
+        &campaign_with("field = \"plant.payload\"", "field = \"plant.paylod\""),
+        None,
+        &[
+            "axes[0].field",
+            "plant.paylod = 1",
+            "unknown field `paylod`",
+        ],
+    );
+}
+
+#[test]
+fn campaign_malformed_field_path() {
+    campaign_row(
+        "campaign_malformed_field_path",
+        &campaign_with("field = \"plant.payload\"", "field = \"plant..payload\""),
+        None,
+        &["axes[0].field", "is not a scenario field path"],
+    );
+}
+
+#[test]
+fn campaign_axis_value_refused() {
+    campaign_row(
+        "campaign_axis_value_refused",
+        &campaign_with("values = [1.0, 6.0]", "values = [1.0, 60.0]"),
+        None,
+        &["axes[0].field", "plant.payload = 60", "max_mass"],
+    );
+}
+
+#[test]
+fn campaign_axis_value_wrong_type() {
+    campaign_row(
+        "campaign_axis_value_wrong_type",
+        &campaign_with("values = [1.0, 6.0]", "values = [1.0, \"heavy\"]"),
+        None,
+        &["axes[0].field", "plant.payload = heavy", "invalid type"],
+    );
+}
+
+#[test]
+fn campaign_axis_two_kinds() {
+    campaign_row(
+        "campaign_axis_two_kinds",
+        &campaign_with(
+            "values = [1.0, 6.0]",
+            "values = [1.0, 6.0]\nuniform = { min = 1.0, max = 2.0 }",
+        ),
+        None,
+        &["axes[0]: needs exactly one of", "got values, uniform"],
+    );
+}
+
+#[test]
+fn campaign_axis_no_kind() {
+    campaign_row(
+        "campaign_axis_no_kind",
+        &campaign_with("values = [1.0, 6.0]\n", ""),
+        None,
+        &["axes[0]: needs exactly one of", "got none"],
+    );
+}
+
+#[test]
+fn campaign_axis_duplicate_value() {
+    campaign_row(
+        "campaign_axis_duplicate_value",
+        &campaign_with("values = [1.0, 6.0]", "values = [1.0, 1.0]"),
+        None,
+        &["axes[0].values: has a value twice"],
+    );
+}
+
+#[test]
+fn campaign_logspace_not_positive() {
+    campaign_row(
+        "campaign_logspace_not_positive",
+        &campaign_with(
+            "values = [1.0, 6.0]",
+            "logspace = { from = 0.0, to = 6.0, count = 3 }",
+        ),
+        None,
+        &["axes[0].logspace: spans positive values", "not exponents"],
+    );
+}
+
+#[test]
+fn campaign_linspace_one_value() {
+    campaign_row(
+        "campaign_linspace_one_value",
+        &campaign_with(
+            "values = [1.0, 6.0]",
+            "linspace = { from = 1.0, to = 6.0, count = 1 }",
+        ),
+        None,
+        &["axes[0].linspace.count: must be a whole number of values from 2 to 100000, got 1"],
+    );
+}
+
+#[test]
+fn campaign_random_bounds_reversed() {
+    campaign_row(
+        "campaign_random_bounds_reversed",
+        &campaign_with("values = [1.0, 6.0]", "uniform = { min = 6.0, max = 1.0 }")
+            .replace("seed = 1", "seed = 1\nsamples = 4"),
+        None,
+        &["axes[0].uniform.max: must be above min = 6, got 1"],
+    );
+}
+
+#[test]
+fn campaign_normal_mean_outside_bounds() {
+    campaign_row(
+        "campaign_normal_mean_outside_bounds",
+        &campaign_with(
+            "values = [1.0, 6.0]",
+            "normal = { mean = 8.0, std = 1.0, min = 1.0, max = 6.0 }",
+        )
+        .replace("seed = 1", "seed = 1\nsamples = 4"),
+        None,
+        &["axes[0].normal.mean: must lie within [min, max] = [1, 6], got 8"],
+    );
+}
+
+#[test]
+fn campaign_samples_without_random_axes() {
+    campaign_row(
+        "campaign_samples_without_random_axes",
+        &campaign_with("seed = 1", "seed = 1\nsamples = 10"),
+        None,
+        &["samples: counts the draws of random axes, and this campaign has none"],
+    );
+}
+
+#[test]
+fn campaign_random_axis_without_samples() {
+    campaign_row(
+        "campaign_random_axis_without_samples",
+        &campaign_with("values = [1.0, 6.0]", "uniform = { min = 1.0, max = 6.0 }"),
+        None,
+        &["samples: is needed: the campaign has random axes"],
+    );
+}
+
+#[test]
+fn campaign_too_many_runs() {
+    campaign_row(
+        "campaign_too_many_runs",
+        &(campaign_with("values = [1.0, 6.0]", "linspace = { from = 1.0, to = 6.0, count = 5000 }")
+            + "\n[[axes]]\nfield = \"plant.damping\"\nlinspace = { from = 0.0, to = 0.1, count = 5000 }\n"),
+        None,
+        &["axes: give more than 10000000 runs (25000000 grid points"],
+    );
+}
+
+#[test]
+fn campaign_duplicate_axis_field() {
+    campaign_row(
+        "campaign_duplicate_axis_field",
+        &(CAMPAIGN.to_string() + "\n[[axes]]\nfield = \"plant.payload\"\nvalues = [2.0]\n"),
+        None,
+        &["axes[1].field: plant.payload is the field of an earlier axis too"],
+    );
+}
+
+#[test]
+fn campaign_unknown_plot_metric() {
+    campaign_row(
+        "campaign_unknown_plot_metric",
+        &campaign_with("seed = 1", "seed = 1\nplots = [\"settling\"]"),
+        None,
+        &["plots[0]: unknown metric \"settling\"; allowed: track_settle_s"],
+    );
+}
+
+#[test]
+fn campaign_set_missing_element() {
+    campaign_row(
+        "campaign_set_missing_element",
+        &campaign_with("seed = 1", "seed = 1\n\n[set]\n\"controller.kv[5]\" = 1.0"),
+        None,
+        &["set: controller.kv[5]", "has 2 elements, no index 5"],
+    );
+}
+
+/// The base campaign and its scenario in `d`.
+fn good_campaign(d: &Path) {
+    std::fs::write(d.join("campaign.toml"), CAMPAIGN).expect("write campaign");
+    std::fs::write(d.join("scenario.toml"), paper_with("", "")).expect("write scenario");
+}
+
+#[test]
+fn cli_sweep_shard_out_of_range() {
+    cli_row(
+        "cli_sweep_shard_out_of_range",
+        &good_campaign,
+        &["sweep", "campaign.toml", "--out", "out", "--shard", "3/3"],
+        2,
+        &[
+            "--shard",
+            "the shard index counts from 0 and must be below the shard count",
+        ],
+    );
+}
+
+#[test]
+fn cli_sweep_shard_malformed() {
+    cli_row(
+        "cli_sweep_shard_malformed",
+        &good_campaign,
+        &["sweep", "campaign.toml", "--out", "out", "--shard", "half"],
+        2,
+        &["--shard", "is not I/N", "usage: flexarm sweep"],
+    );
+}
+
+#[test]
+fn cli_sweep_jobs_zero() {
+    cli_row(
+        "cli_sweep_jobs_zero",
+        &good_campaign,
+        &["sweep", "campaign.toml", "--out", "out", "--jobs", "0"],
+        2,
+        &["--jobs", "0 is not in 1..=65535"],
+    );
+}
+
+#[test]
+fn cli_sweep_without_out() {
+    cli_row(
+        "cli_sweep_without_out",
+        &good_campaign,
+        &["sweep", "campaign.toml"],
+        2,
+        &["--out <OUT>", "usage: flexarm sweep"],
+    );
+}
+
+#[test]
+fn cli_sweep_out_of_another_campaign() {
+    cli_row(
+        "cli_sweep_out_of_another_campaign",
+        &|d| {
+            good_campaign(d);
+            std::fs::create_dir_all(d.join("out")).expect("mkdir");
+            std::fs::write(
+                d.join("out/campaign.json"),
+                r#"{"campaign":"other.toml","description":"","hash":"0123456789abcdef","flexarm":"0.1.0","seed":1,"samples":1,"runs":2,"variants":["x"],"axes":[],"plots":[],"duration":1.0,"shard":{"index":0,"count":1},"shard_runs":2}"#,
+            )
+            .expect("write");
+        },
+        &["sweep", "campaign.toml", "--out", "out"],
+        2,
+        &[
+            "--out out: holds shard 0/1 of campaign other.toml (hash 0123456789abcdef)",
+            "give another --out",
+        ],
+    );
+}
+
+#[test]
+fn cli_sweep_merge_not_a_sweep() {
+    cli_row(
+        "cli_sweep_merge_not_a_sweep",
+        &|d| std::fs::create_dir_all(d.join("shard0")).expect("mkdir"),
+        &["sweep", "merge", "shard0", "--out", "merged"],
+        2,
+        &[
+            "shard0/campaign.json: cannot read",
+            "a sweep directory has the campaign.json",
+        ],
     );
 }
 
