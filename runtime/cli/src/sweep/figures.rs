@@ -40,6 +40,24 @@ fn label(metric: &str) -> String {
     format!("{metric} ({unit})")
 }
 
+/// A metric in words, for the figure titles.
+fn words(metric: &str) -> &str {
+    match metric {
+        "track_settle_s" => "settling time of the slowest joint (|e| ≤ 0.01 rad to the end)",
+        "max_abs_error_last_2s" => "largest |e| over the last 2 s (worst joint)",
+        "rms_error" => "RMS tracking error (worst joint)",
+        "mass_settle_s" => "payload estimate's settling time (within 2 %)",
+        "mass_overshoot" => "payload estimate's overshoot",
+        "peak_deflection" => "peak link deflection (worst link)",
+        "peak_deflection_ratio" => "peak deflection over link length (the model holds to 0.1)",
+        "payload_error_rms" => "RMS payload position error",
+        "residual_vibration_rms" => "RMS residual vibration (worst link)",
+        "torque_rate_rms" => "RMS torque rate (worst joint)",
+        "rms_tau" => "RMS torque (worst joint)",
+        other => other,
+    }
+}
+
 /// Draws every figure into `dir`; returns the file names.
 pub fn draw(
     dir: &Path,
@@ -83,7 +101,7 @@ pub fn draw(
             if variants.is_empty() {
                 continue;
             }
-            let title = format!("{metric} against {}", axis.field);
+            let title = format!("{} against {}", words(metric), axis.field);
             let fig = AxisFigure {
                 title: &title,
                 axis: &axis.field,
@@ -116,7 +134,7 @@ pub fn draw(
             if variants.iter().all(|(_, v)| v.is_empty()) {
                 continue;
             }
-            let title = format!("{metric} over the dispersion");
+            let title = format!("{} over the dispersion", words(metric));
             let fig = DistributionFigure {
                 title: &title,
                 metric: &metric_label,
