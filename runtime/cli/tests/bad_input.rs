@@ -225,6 +225,7 @@ fn scenario_unknown_key() {
             "unknown field",
             "expected one of",
             "`payload`",
+            "`stiffness_scale`",
         ],
     );
 }
@@ -358,6 +359,58 @@ fn scenario_damping_wrong_count() {
         "scenario_damping_wrong_count",
         &good_with("payload = 1.5", "payload = 1.5\ndamping = [0.1]"),
         &["plant.damping", "needs 4 damping ratios", "got 1"],
+    );
+}
+
+#[test]
+fn scenario_single_damping_out_of_range() {
+    scenario_row(
+        "scenario_single_damping_out_of_range",
+        &good_with("payload = 1.5", "payload = 1.5\ndamping = 11.0"),
+        &["plant.damping:", "[0, 10)", "got 11"],
+    );
+}
+
+#[test]
+fn scenario_damping_wrong_type() {
+    scenario_row(
+        "scenario_damping_wrong_type",
+        &good_with("payload = 1.5", "payload = 1.5\ndamping = \"high\""),
+        &["plant.damping", "expected a number or an array of numbers"],
+    );
+}
+
+#[test]
+fn scenario_stiffness_scale_zero() {
+    scenario_row(
+        "scenario_stiffness_scale_zero",
+        &good_with("payload = 1.5", "payload = 1.5\nstiffness_scale = 0.0"),
+        &["plant.stiffness_scale:", "(0, 100]", "got 0"],
+    );
+}
+
+#[test]
+fn scenario_stiffness_scale_too_large() {
+    scenario_row(
+        "scenario_stiffness_scale_too_large",
+        &good_with(
+            "payload = 1.5",
+            "payload = 1.5\nstiffness_scale = [1.0, 200.0]",
+        ),
+        &["plant.stiffness_scale[1]", "(0, 100]", "got 200"],
+    );
+}
+
+#[test]
+fn scenario_stiffness_scale_wrong_count() {
+    scenario_row(
+        "scenario_stiffness_scale_wrong_count",
+        &good_with("payload = 1.5", "payload = 1.5\nstiffness_scale = [2.0]"),
+        &[
+            "plant.stiffness_scale",
+            "needs 2 factors (one per flexible link of model shen2023)",
+            "got 1",
+        ],
     );
 }
 
@@ -719,6 +772,121 @@ fn scenario_momentum_estimator_on_fixed_base() {
             "controller.estimator.kind",
             "model fixed2 has a fixed base",
             "use \"wrlsm\"",
+        ],
+    );
+}
+
+/// The paper's W-ANN scenario followed by a `[sensors]` table with body `table`.
+fn paper_sensors(table: &str) -> String {
+    format!("{}\n[sensors]\n{table}\n", paper_with("", ""))
+}
+
+#[test]
+fn scenario_sensors_on_open_loop() {
+    scenario_row(
+        "scenario_sensors_on_open_loop",
+        &format!("{GOOD}\n[sensors]\njoint_noise = 1e-3\n"),
+        &[
+            "sensors:",
+            "sensors feed a controller; this scenario is open-loop",
+        ],
+    );
+}
+
+#[test]
+fn scenario_sensors_unknown_key() {
+    scenario_row(
+        "scenario_sensors_unknown_key",
+        &paper_sensors("joint_nois = 1e-3"),
+        &["sensors.joint_nois", "unknown field", "`joint_noise`"],
+    );
+}
+
+#[test]
+fn scenario_sensors_negative_seed() {
+    scenario_row(
+        "scenario_sensors_negative_seed",
+        &paper_sensors("seed = -1"),
+        &["sensors.seed", "expected u64"],
+    );
+}
+
+#[test]
+fn scenario_sensors_negative_noise() {
+    scenario_row(
+        "scenario_sensors_negative_noise",
+        &paper_sensors("joint_noise = -1e-3"),
+        &["sensors.joint_noise", "[0, 1] rad", "got -0.001"],
+    );
+}
+
+#[test]
+fn scenario_sensors_resolution_nan() {
+    scenario_row(
+        "scenario_sensors_resolution_nan",
+        &paper_sensors("mode_resolution = nan"),
+        &[
+            "sensors.mode_resolution",
+            "a quantum in [0, 1] m",
+            "got NaN",
+        ],
+    );
+}
+
+#[test]
+fn scenario_sensors_noise_too_large() {
+    scenario_row(
+        "scenario_sensors_noise_too_large",
+        &paper_sensors("joint_rate_noise = 1e3"),
+        &["sensors.joint_rate_noise", "[0, 100] rad/s", "got 1000"],
+    );
+}
+
+#[test]
+fn scenario_sensors_delay_out_of_range() {
+    scenario_row(
+        "scenario_sensors_delay_out_of_range",
+        &paper_sensors("delay = 20000"),
+        &[
+            "sensors.delay",
+            "from 0 to 10000 control samples",
+            "got 20000",
+        ],
+    );
+}
+
+#[test]
+fn scenario_sensors_delay_not_an_integer() {
+    scenario_row(
+        "scenario_sensors_delay_not_an_integer",
+        &paper_sensors("delay = 1.5"),
+        &["sensors.delay", "invalid type", "expected i64"],
+    );
+}
+
+#[test]
+fn scenario_sensors_delay_past_the_run() {
+    scenario_row(
+        "scenario_sensors_delay_past_the_run",
+        &paper_sensors("delay = 5").replace("duration = 10.0", "duration = 0.002"),
+        &[
+            "sensors.delay",
+            "below the run's 5 control samples",
+            "got 5",
+        ],
+    );
+}
+
+#[test]
+fn scenario_sensors_base_on_fixed_base() {
+    scenario_row(
+        "scenario_sensors_base_on_fixed_base",
+        &paper_sensors("base_angle_noise = 1e-3")
+            .replace("model = \"shen2023\"", "model = \"fixed2\""),
+        &[
+            "sensors.base_angle_noise",
+            "model fixed2 has a fixed base",
+            "remove it or set 0",
         ],
     );
 }

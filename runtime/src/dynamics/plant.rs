@@ -2,7 +2,7 @@
 //! energy and, on a free-floating base, momenta. Parameters in [`Plant`], buffers in [`PlantWorkspace`];
 //! no allocation per evaluation.
 
-use crate::model::GeneratedModel;
+use crate::model::{GeneratedModel, Shape};
 use crate::numerics::cholesky;
 use nalgebra::{ArrayStorage, SMatrix, SVector};
 use std::marker::PhantomData;
@@ -50,6 +50,8 @@ pub enum PlantError {
 pub struct Plant<M, const N: usize> {
     /// True payload mass (kg).
     pub payload: f64,
+    /// Diagonal of the true K: the model's, each flexible link's modes times its stiffness scale.
+    pub stiffness: [f64; N],
     /// Damping coefficients on the diagonal of D (zero on rigid coordinates).
     pub damping: [f64; N],
     /// Joint disturbance.
@@ -93,6 +95,7 @@ impl<M, const N: usize> Clone for Plant<M, N> {
     fn clone(&self) -> Self {
         Plant {
             payload: self.payload,
+            stiffness: self.stiffness,
             damping: self.damping,
             disturbance: self.disturbance,
             joints: self.joints.clone(),
@@ -103,18 +106,33 @@ impl<M, const N: usize> Clone for Plant<M, N> {
 
 impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
     /// A plant with payload mass `payload` and modal damping ratios `ratios`, one per modal
-    /// coordinate in ζ order: dᵢ = 2 ratioᵢ √(kᵢ Mᵢᵢ(0)), Mᵢᵢ(0) the diagonal at ζ = 0.
+    /// coordinate in ζ order, on the model's stiffness.
     pub fn new(payload: f64, ratios: &[f64], disturbance: Disturbance) -> Self {
+        Self::with_stiffness_scale(payload, ratios, &[], disturbance)
+    }
+
+    /// A plant whose k-th flexible link has its modal stiffness times `scale[k]` (empty: the
+    /// model's K; else one per flexible link, or a panic), damped by dᵢ = 2 ratioᵢ √(kᵢ Mᵢᵢ(0))
+    /// on that K. Exact for EI → s·EI on a uniform beam: the mode shapes and mass integrals
+    /// stay, kᵢ = EI βᵢ⁴ l scales by s (docs/model.md §2.3).
+    pub fn with_stiffness_scale(
+        payload: f64,
+        ratios: &[f64],
+        scale: &[f64],
+        disturbance: Disturbance,
+    ) -> Self {
+        let stiffness = scaled_stiffness::<M, N>(scale);
         let zero = [0.0; N];
         let m = mass_matrix::<M, N>(&zero, payload, &mut PlantWorkspace::default());
         let mut damping = [0.0; N];
         let modal: Vec<usize> = (0..N).filter(|&i| M::STIFFNESS[i] > 0.0).collect();
         for (&i, &r) in modal.iter().zip(ratios) {
-            damping[i] = 2.0 * r * (M::STIFFNESS[i] * m[(i, i)]).sqrt();
+            damping[i] = 2.0 * r * (stiffness[i] * m[(i, i)]).sqrt();
         }
         let joints = (M::BASE..M::BASE + M::JOINTS).collect();
         Plant {
             payload,
+            stiffness,
             damping,
             disturbance,
             joints,
@@ -163,7 +181,7 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         for i in 0..N {
             rhs[i] = q[i]
                 - (ws.c0[i] + m * ws.cc[i])
-                - M::STIFFNESS[i] * zeta[i]
+                - self.stiffness[i] * zeta[i]
                 - self.damping[i] * zeta_dot[i];
         }
         factor_in_place(ws, m)?;
@@ -187,7 +205,7 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
     pub fn energy(&self, ws: &mut PlantWorkspace<N>, zeta: &[f64; N], zeta_dot: &[f64; N]) -> f64 {
         let kinetic = self.kinetic_energy(ws, zeta, zeta_dot);
         let potential: f64 = (0..N)
-            .map(|i| 0.5 * M::STIFFNESS[i] * zeta[i] * zeta[i])
+            .map(|i| 0.5 * self.stiffness[i] * zeta[i] * zeta[i])
             .sum();
         kinetic + potential
     }
@@ -208,6 +226,28 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         let p = m * Vector::<N>::from(*zeta_dot);
         Some([p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]])
     }
+}
+
+/// The model's K with the modes of the k-th flexible link times `scale[k]` (empty: unscaled).
+fn scaled_stiffness<M: GeneratedModel<N>, const N: usize>(scale: &[f64]) -> [f64; N] {
+    let mut k = M::STIFFNESS;
+    if scale.is_empty() {
+        return k;
+    }
+    assert_eq!(
+        scale.len(),
+        Shape::of::<M, N>().flexible_links(),
+        "{}: one stiffness scale per flexible link",
+        M::NAME
+    );
+    let mut mode = M::BASE + M::JOINTS;
+    for (&modes, &s) in M::MODES_PER_LINK.iter().filter(|&&m| m > 0).zip(scale) {
+        for ki in &mut k[mode..mode + modes] {
+            *ki *= s;
+        }
+        mode += modes;
+    }
+    k
 }
 
 /// M = M0 + m·Cm from the M0, Cm in `ws`, into m0's buffer (lower triangle), factored there

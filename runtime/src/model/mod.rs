@@ -100,6 +100,11 @@ pub struct Shape {
 }
 
 impl Shape {
+    /// Links with modes, the ones `plant.stiffness_scale` scales.
+    pub fn flexible_links(&self) -> usize {
+        self.modes_per_link.iter().filter(|&&m| m > 0).count()
+    }
+
     /// The shape of model `M`.
     pub fn of<M: GeneratedModel<N>, const N: usize>() -> Shape {
         Shape {

@@ -1,5 +1,6 @@
 //! Scenario files (`scenarios/**/*.toml`): which model, the true plant, timing, integrator,
-//! initial state, and either an open-loop torque input or a controller with its desired path.
+//! initial state, and either an open-loop torque input or a controller with its desired path
+//! and its sensors.
 //! Unknown keys and out-of-range values are errors naming the file, line and field; a
 //! scenario becomes a plain [`RunConfig`] once checked against the model it names.
 
@@ -14,8 +15,10 @@ use crate::numerics::integrator::Method;
 use crate::sim::engine::{Control, RunConfig, MAX_ABS_COORDINATE};
 use crate::sim::events::{Event, EventKind};
 use crate::sim::open_loop::Input;
+use crate::sim::sensors::{Channel, SensorSettings};
 use schema::{
-    RawController, RawDisturbance, RawEvent, RawInitial, RawInput, RawIntegrator, RawScenario,
+    OneOrMany, RawController, RawDisturbance, RawEvent, RawInitial, RawInput, RawIntegrator,
+    RawScenario, RawSensors,
 };
 use std::path::{Path, PathBuf};
 
@@ -31,6 +34,10 @@ pub const MAX_SAMPLES: usize = 1_000_000_000;
 pub const MAX_ROWS: usize = 2_000_000;
 /// Largest target speed a capture accepts (m/s).
 pub const MAX_TARGET_SPEED: f64 = 1.0e3;
+/// Largest sensor delay accepted (control samples).
+pub const MAX_SENSOR_DELAY: i64 = 10_000;
+/// Largest factor `plant.stiffness_scale` accepts.
+pub const MAX_STIFFNESS_SCALE: f64 = 100.0;
 
 /// A validated scenario; its sizes are checked against the model by [`Scenario::run_config`].
 #[derive(Clone, Debug, PartialEq)]
@@ -49,8 +56,20 @@ pub struct Scenario {
     /// The file's duration (s), kept when the run is shortened: the from-model design samples
     /// the path over it, so a shortened run has the same controller.
     horizon: f64,
+    /// A single `plant.damping` for every modal coordinate, expanded once the model is known.
+    uniform_damping: Option<f64>,
+    /// A single `plant.stiffness_scale` for every flexible link, expanded likewise.
+    uniform_stiffness_scale: Option<f64>,
     controller: Option<RawController>,
     path: Option<RawPath>,
+}
+
+/// The true plant as the file gives it.
+struct PlantFields {
+    payload: f64,
+    damping: OneOrMany,
+    stiffness_scale: OneOrMany,
+    disturbance: Disturbance,
 }
 
 /// The sample counts of a run: duration, rates and how many samples and rows they give.
@@ -79,7 +98,8 @@ impl Scenario {
         let src = Source { file, text };
         let raw: RawScenario = src.parse()?;
         let timing = timing(&src, &raw)?;
-        let (payload, damping, disturbance) = plant(&src, &raw)?;
+        let plant = plant(&src, &raw)?;
+        let payload = plant.payload;
         let method = integrator(&src, &raw.integrator)?;
         let initial = raw.initial.unwrap_or(RawInitial {
             zeta: None,
@@ -107,6 +127,12 @@ impl Scenario {
                 "a scenario has either an open-loop [input] or a [controller], not both",
             ));
         }
+        if raw.controller.is_none() && raw.sensors.is_some() {
+            return Err(src.error(
+                "sensors",
+                "sensors feed a controller; this scenario is open-loop (remove [sensors], or replace [input] with a [controller])",
+            ));
+        }
         if raw.controller.is_none() && raw.path.is_some() {
             return Err(src.error(
                 "path",
@@ -124,6 +150,12 @@ impl Scenario {
             &timing,
             payload,
         )?;
+        let sensors = match &raw.sensors {
+            Some(s) => sensors(&src, s, &timing)?,
+            None => SensorSettings::default(),
+        };
+        let (uniform_damping, damping) = plant.damping.split();
+        let (uniform_stiffness_scale, stiffness_scale) = plant.stiffness_scale.split();
         Ok(Scenario {
             file: file.to_string(),
             text: text.to_string(),
@@ -137,15 +169,19 @@ impl Scenario {
                 samples: timing.samples,
                 payload,
                 damping,
-                disturbance,
+                stiffness_scale,
+                disturbance: plant.disturbance,
                 method,
                 zeta,
                 zeta_dot,
                 zero_momentum: initial.zero_momentum.unwrap_or(false),
                 events,
                 control: Control::OpenLoop(input),
+                sensors,
             },
             horizon: timing.duration,
+            uniform_damping,
+            uniform_stiffness_scale,
             controller: raw.controller,
             path: raw.path,
         })
@@ -184,8 +220,14 @@ impl Scenario {
         names: &[&str],
         designer: &dyn Designer,
     ) -> Result<RunConfig, InputError> {
-        self.check_model(shape, names)?;
         let mut config = self.run.clone();
+        if let Some(r) = self.uniform_damping {
+            config.damping = vec![r; shape.modes];
+        }
+        if let Some(s) = self.uniform_stiffness_scale {
+            config.stiffness_scale = vec![s; shape.flexible_links()];
+        }
+        self.check_model(&config, shape, names)?;
         if let Some(c) = &self.controller {
             config.control =
                 Control::Composite(Box::new(controller::settings(self, c, shape, designer)?));
@@ -193,10 +235,14 @@ impl Scenario {
         Ok(config)
     }
 
-    /// Checks the vector lengths against the model's shape (`names`: its coordinates).
-    fn check_model(&self, shape: &Shape, names: &[&str]) -> Result<(), InputError> {
+    /// Checks `run`'s vector lengths against the model's shape (`names`: its coordinates).
+    fn check_model(
+        &self,
+        run: &RunConfig,
+        shape: &Shape,
+        names: &[&str],
+    ) -> Result<(), InputError> {
         let dof = shape.dof;
-        let run = &self.run;
         for (field, v) in [
             ("initial.zeta", &run.zeta),
             ("initial.zeta_dot", &run.zeta_dot),
@@ -217,6 +263,28 @@ impl Scenario {
                     run.damping.len()
                 ),
             ));
+        }
+        let flexible = shape.flexible_links();
+        if !run.stiffness_scale.is_empty() && run.stiffness_scale.len() != flexible {
+            return Err(self.error(
+                "plant.stiffness_scale",
+                format!(
+                    "needs {flexible} factors (one per flexible link of model {}), or one number for all, got {}",
+                    self.model,
+                    run.stiffness_scale.len()
+                ),
+            ));
+        }
+        if shape.base == 0 {
+            if let Some((field, _)) = run.sensors.base_fields().into_iter().find(|f| f.1 > 0.0) {
+                return Err(self.error(
+                    &format!("sensors.{field}"),
+                    format!(
+                        "model {} has a fixed base, so there is no base to measure; remove it or set 0",
+                        self.model
+                    ),
+                ));
+            }
         }
         if let Some((n, field)) = match &run.control {
             Control::OpenLoop(input) => input.joints(),
@@ -479,8 +547,8 @@ fn events(
     Ok(out)
 }
 
-/// Payload, modal damping ratios and disturbance of the true plant.
-fn plant(src: &Source, raw: &RawScenario) -> Result<(f64, Vec<f64>, Disturbance), InputError> {
+/// Payload, modal damping ratios, stiffness scale and disturbance of the true plant.
+fn plant(src: &Source, raw: &RawScenario) -> Result<PlantFields, InputError> {
     let payload = raw.plant.payload;
     if !(payload.is_finite() && payload >= 0.0) {
         return Err(src.error(
@@ -488,20 +556,156 @@ fn plant(src: &Source, raw: &RawScenario) -> Result<(f64, Vec<f64>, Disturbance)
             format!("must be a finite mass >= 0 kg, got {payload}"),
         ));
     }
-    let damping = raw.plant.damping.clone().unwrap_or_default();
-    for (i, &r) in damping.iter().enumerate() {
-        if !(r.is_finite() && (0.0..10.0).contains(&r)) {
-            return Err(src.error(
-                &format!("plant.damping[{i}]"),
-                format!("must be a damping ratio in [0, 10), got {r}"),
-            ));
+    let damping = raw
+        .plant
+        .damping
+        .clone()
+        .unwrap_or(OneOrMany::Many(Vec::new()));
+    damping.check(src, "plant.damping", |r| {
+        if r.is_finite() && (0.0..10.0).contains(&r) {
+            Ok(())
+        } else {
+            Err(format!("must be a damping ratio in [0, 10), got {r}"))
         }
-    }
+    })?;
+    let stiffness_scale = raw
+        .plant
+        .stiffness_scale
+        .clone()
+        .unwrap_or(OneOrMany::Many(Vec::new()));
+    stiffness_scale.check(src, "plant.stiffness_scale", |s| {
+        if s.is_finite() && s > 0.0 && s <= MAX_STIFFNESS_SCALE {
+            Ok(())
+        } else {
+            Err(format!(
+                "must be a factor on the true modal stiffness in (0, {MAX_STIFFNESS_SCALE}], got {}",
+                number(s)
+            ))
+        }
+    })?;
     let disturbance = match raw.plant.disturbance.unwrap_or(RawDisturbance::None) {
         RawDisturbance::None => Disturbance::None,
         RawDisturbance::Paper => Disturbance::Paper,
     };
-    Ok((payload, damping, disturbance))
+    Ok(PlantFields {
+        payload,
+        damping,
+        stiffness_scale,
+        disturbance,
+    })
+}
+
+impl OneOrMany {
+    /// Checks every value with `ok`, naming `field` (or `field[i]` in an array).
+    fn check(
+        &self,
+        src: &Source,
+        field: &str,
+        ok: impl Fn(f64) -> Result<(), String>,
+    ) -> Result<(), InputError> {
+        match self {
+            OneOrMany::One(v) => ok(*v).map_err(|m| src.error(field, m)),
+            OneOrMany::Many(v) => v
+                .iter()
+                .enumerate()
+                .try_for_each(|(i, &x)| ok(x).map_err(|m| src.error(&format!("{field}[{i}]"), m))),
+        }
+    }
+
+    /// The single value, or the array.
+    fn split(self) -> (Option<f64>, Vec<f64>) {
+        match self {
+            OneOrMany::One(v) => (Some(v), Vec::new()),
+            OneOrMany::Many(v) => (None, v),
+        }
+    }
+}
+
+/// The `[sensors]` table: every σ and quantum finite, >= 0 and within its bound, the delay
+/// an integer sample count inside the run (base fields are checked against the model later).
+fn sensors(src: &Source, raw: &RawSensors, timing: &Timing) -> Result<SensorSettings, InputError> {
+    let delay = raw.delay.unwrap_or(0);
+    if !(0..=MAX_SENSOR_DELAY).contains(&delay) {
+        return Err(src.error(
+            "sensors.delay",
+            format!("must be an integer from 0 to {MAX_SENSOR_DELAY} control samples, got {delay}"),
+        ));
+    }
+    if delay as usize >= timing.samples {
+        return Err(src.error(
+            "sensors.delay",
+            format!(
+                "must be below the run's {} control samples (duration × control_rate), got {delay}",
+                timing.samples
+            ),
+        ));
+    }
+    let channel = |name: &str,
+                   unit: &str,
+                   max: f64,
+                   noise: Option<f64>,
+                   resolution: Option<f64>|
+     -> Result<Channel, InputError> {
+        let value = |suffix: &str, what: &str, v: Option<f64>| {
+            let v = v.unwrap_or(0.0);
+            if v.is_finite() && (0.0..=max).contains(&v) {
+                Ok(v)
+            } else {
+                Err(src.error(
+                    &format!("sensors.{name}_{suffix}"),
+                    format!(
+                        "must be {what} in [0, {max}] {unit} (0: none), got {}",
+                        number(v)
+                    ),
+                ))
+            }
+        };
+        Ok(Channel {
+            noise: value("noise", "a noise σ", noise)?,
+            resolution: value("resolution", "a quantum", resolution)?,
+        })
+    };
+    Ok(SensorSettings {
+        seed: raw.seed.unwrap_or(0),
+        delay: delay as usize,
+        joint: channel("joint", "rad", 1.0, raw.joint_noise, raw.joint_resolution)?,
+        joint_rate: channel(
+            "joint_rate",
+            "rad/s",
+            100.0,
+            raw.joint_rate_noise,
+            raw.joint_rate_resolution,
+        )?,
+        base_position: channel(
+            "base_position",
+            "m",
+            10.0,
+            raw.base_position_noise,
+            raw.base_position_resolution,
+        )?,
+        base_angle: channel(
+            "base_angle",
+            "rad",
+            1.0,
+            raw.base_angle_noise,
+            raw.base_angle_resolution,
+        )?,
+        base_rate: channel(
+            "base_rate",
+            "m/s or rad/s",
+            100.0,
+            raw.base_rate_noise,
+            raw.base_rate_resolution,
+        )?,
+        mode: channel("mode", "m", 1.0, raw.mode_noise, raw.mode_resolution)?,
+        mode_rate: channel(
+            "mode_rate",
+            "m/s",
+            100.0,
+            raw.mode_rate_noise,
+            raw.mode_rate_resolution,
+        )?,
+    })
 }
 
 fn integrator(src: &Source, raw: &RawIntegrator) -> Result<Method, InputError> {

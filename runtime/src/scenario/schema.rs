@@ -2,6 +2,7 @@
 //! in [`super`] and [`super::controller`].
 
 use crate::control::path::RawPath;
+use serde::de::{Deserializer, SeqAccess, Visitor};
 use serde::Deserialize;
 
 #[derive(Deserialize)]
@@ -19,6 +20,29 @@ pub(super) struct RawScenario {
     pub(super) controller: Option<RawController>,
     pub(super) path: Option<RawPath>,
     pub(super) events: Option<Vec<RawEvent>>,
+    pub(super) sensors: Option<RawSensors>,
+}
+
+/// `[sensors]`: flat names, so that a campaign addresses each by path (`sensors.joint_noise`).
+#[derive(Deserialize, Clone, Debug, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSensors {
+    pub(super) seed: Option<u64>,
+    pub(super) delay: Option<i64>,
+    pub(super) joint_noise: Option<f64>,
+    pub(super) joint_resolution: Option<f64>,
+    pub(super) joint_rate_noise: Option<f64>,
+    pub(super) joint_rate_resolution: Option<f64>,
+    pub(super) base_position_noise: Option<f64>,
+    pub(super) base_position_resolution: Option<f64>,
+    pub(super) base_angle_noise: Option<f64>,
+    pub(super) base_angle_resolution: Option<f64>,
+    pub(super) base_rate_noise: Option<f64>,
+    pub(super) base_rate_resolution: Option<f64>,
+    pub(super) mode_noise: Option<f64>,
+    pub(super) mode_resolution: Option<f64>,
+    pub(super) mode_rate_noise: Option<f64>,
+    pub(super) mode_rate_resolution: Option<f64>,
 }
 
 #[derive(Deserialize, Clone, Debug, PartialEq)]
@@ -168,8 +192,45 @@ pub(super) struct RawLqr {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawPlant {
     pub(super) payload: f64,
-    pub(super) damping: Option<Vec<f64>>,
+    pub(super) damping: Option<OneOrMany>,
+    pub(super) stiffness_scale: Option<OneOrMany>,
     pub(super) disturbance: Option<RawDisturbance>,
+}
+
+/// A number for every entry, or an array with one number per entry.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum OneOrMany {
+    One(f64),
+    Many(Vec<f64>),
+}
+
+impl<'de> Deserialize<'de> for OneOrMany {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = OneOrMany;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a number or an array of numbers")
+            }
+            fn visit_f64<E>(self, v: f64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v))
+            }
+            fn visit_i64<E>(self, v: i64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v as f64))
+            }
+            fn visit_u64<E>(self, v: u64) -> Result<OneOrMany, E> {
+                Ok(OneOrMany::One(v as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<OneOrMany, A::Error> {
+                let mut v = Vec::with_capacity(seq.size_hint().unwrap_or(0));
+                while let Some(x) = seq.next_element()? {
+                    v.push(x);
+                }
+                Ok(OneOrMany::Many(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 #[derive(Deserialize, Copy, Clone)]

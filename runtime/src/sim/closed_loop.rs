@@ -1,10 +1,13 @@
 //! The sampled closed loop: the composite controller drives the full plant at the control
-//! rate (zero-order hold), and the trajectory gains the controller's columns, including the
-//! true lumped uncertainty f of eq. 30 that the network approximates (computed from the
-//! truth, for the record only).
+//! rate (zero-order hold) from what the sensors read, and the trajectory gains the
+//! controller's columns, including the true lumped uncertainty f of eq. 30 that the network
+//! approximates and the true tracking error (computed from the truth, for the record only).
 
-use super::engine::{run_with, Control, Driver, Failure, Outcome, Progress, RunConfig, SimError};
+use super::engine::{
+    check_config, run_with, Control, Driver, Failure, Outcome, Progress, RunConfig, SimError,
+};
 use super::open_loop::OpenLoop;
+use super::sensors::{SensorSettings, Sensors};
 use super::vibration::{Vibration, VibrationMonitor};
 use crate::control::composite::{CompositeController, Diagnostics, Measurement};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
@@ -24,8 +27,11 @@ pub struct ClosedLoop<
     const NX: usize,
 > {
     controller: CompositeController<M, N, NV, NR, NF, NX>,
+    sensors: Sensors<N>,
     true_payload: f64,
     disturbance: Disturbance,
+    /// k_model / k_true of each mode: the truth's q̄ is the model's times it.
+    compliance: [f64; NF],
     ws: JointSpaceWorkspace<N>,
     last: Diagnostics<NR>,
     deflection: LinkDeflection,
@@ -42,11 +48,12 @@ impl<
         const NX: usize,
     > ClosedLoop<M, N, NV, NR, NF, NX>
 {
-    /// A closed loop around `controller` on a plant with the given truth.
+    /// A closed loop around `controller` reading `plant` through `sensors`; the plant's
+    /// payload, disturbance and stiffness are the truth of the record columns.
     pub fn new(
         controller: CompositeController<M, N, NV, NR, NF, NX>,
-        true_payload: f64,
-        disturbance: Disturbance,
+        plant: &Plant<M, N>,
+        sensors: &SensorSettings,
         period: f64,
     ) -> Self {
         let deflection = LinkDeflection::new::<M, N>();
@@ -55,10 +62,15 @@ impl<
             .iter()
             .map(|&l| M::LINK_LENGTHS[l])
             .collect();
+        let first_mode = M::BASE + NR;
         ClosedLoop {
             controller,
-            true_payload,
-            disturbance,
+            sensors: Sensors::new::<M>(sensors),
+            true_payload: plant.payload,
+            disturbance: plant.disturbance,
+            compliance: std::array::from_fn(|i| {
+                M::STIFFNESS[first_mode + i] / plant.stiffness[first_mode + i]
+            }),
             ws: JointSpaceWorkspace::default(),
             last: Diagnostics::default(),
             peaks: vec![LinkPeak::default(); deflection.flexible_links()],
@@ -73,7 +85,8 @@ impl<
     }
 
     /// f = ΔM̄rr θ̈r + ΔH̄rr θ̇r + ξ (eq. 30) at the true state, Δ = truth − estimate, and the
-    /// true quasi-static modes q̄ = μ²z̄ (eq. 8) under the applied torque and disturbance.
+    /// true quasi-static modes q̄ = μ²z̄ (eq. 8) under the applied torque and disturbance; z̄ is
+    /// K̃⁻¹ times terms free of K, so the true stiffness scales it by the compliance.
     fn lumped_uncertainty(
         &mut self,
         t: f64,
@@ -101,7 +114,7 @@ impl<
         let mu2 = truth.mu * truth.mu;
         Ok((
             std::array::from_fn(|i| f[i] + xi[i]),
-            std::array::from_fn(|i| mu2 * z_bar[i]),
+            std::array::from_fn(|i| mu2 * z_bar[i] * self.compliance[i]),
         ))
     }
 
@@ -126,9 +139,10 @@ impl<
     > Driver<N> for ClosedLoop<M, N, NV, NR, NF, NX>
 {
     fn torques(&mut self, _k: usize, t: f64, y: &State<N>, tau: &mut [f64]) -> Result<(), Failure> {
+        let read = self.sensors.measure(y);
         let meas = Measurement {
-            zeta: &y.zeta,
-            zeta_dot: &y.zeta_dot,
+            zeta: &read.zeta,
+            zeta_dot: &read.zeta_dot,
             zeta_ddot: None,
         };
         let mut out = [0.0; NR];
@@ -200,7 +214,9 @@ impl<
     fn values(&mut self, t: f64, y: &State<N>, out: &mut Vec<f64>) -> Result<(), Failure> {
         let (f, q_bar) = self.lumped_uncertainty(t, y)?;
         let d = self.last;
-        for group in [&d.theta_d, &d.theta_r, &d.e, &d.s] {
+        // e is the truth's θ − θd; the controller's own e is of the measured θ.
+        let e: [f64; NR] = std::array::from_fn(|i| y.zeta[M::BASE + i] - d.theta_d[i]);
+        for group in [&d.theta_d, &d.theta_r, &e, &d.s] {
             out.extend_from_slice(group);
         }
         out.push(d.m_hat);
@@ -236,7 +252,13 @@ pub fn run<
     config: &RunConfig,
     progress: Progress,
 ) -> Result<Outcome, SimError> {
-    let plant = Plant::<M, N>::new(config.payload, &config.damping, config.disturbance);
+    check_config::<M, N>(config)?;
+    let plant = Plant::<M, N>::with_stiffness_scale(
+        config.payload,
+        &config.damping,
+        &config.stiffness_scale,
+        config.disturbance,
+    );
     match &config.control {
         Control::OpenLoop(input) => run_with(config, &plant, &mut OpenLoop(input), progress),
         Control::Composite(settings) => {
@@ -250,8 +272,8 @@ pub fn run<
                     .map_err(|e| SimError::at(0.0, e))?;
             let mut driver = ClosedLoop::new(
                 controller,
-                config.payload,
-                config.disturbance,
+                &plant,
+                &config.sensors,
                 1.0 / config.control_rate,
             );
             run_with(config, &plant, &mut driver, progress)

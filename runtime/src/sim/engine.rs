@@ -5,12 +5,13 @@
 use super::events::{self, Event};
 use super::open_loop::Input;
 use super::output::{Summary, Trajectory};
+use super::sensors::SensorSettings;
 use super::vibration::Vibration;
 use crate::control::composite::ControlError;
 use crate::control::settings::ControllerSettings;
 use crate::dynamics::plant::{mass_matrix, Disturbance, Plant, PlantError, PlantWorkspace};
 use crate::input::InputError;
-use crate::model::GeneratedModel;
+use crate::model::{GeneratedModel, Shape};
 use crate::numerics::integrator::{IntegrationError, Integrator, Method, State};
 use nalgebra::{Cholesky, SMatrix, SVector};
 
@@ -50,6 +51,9 @@ pub struct RunConfig {
     pub payload: f64,
     /// Modal damping ratios, one per modal coordinate (empty: undamped).
     pub damping: Vec<f64>,
+    /// Factor on the true plant's modal stiffness, one per flexible link (empty: 1); the
+    /// controller keeps the model's.
+    pub stiffness_scale: Vec<f64>,
     /// Joint disturbance ξ.
     pub disturbance: Disturbance,
     /// Integrator.
@@ -64,6 +68,8 @@ pub struct RunConfig {
     pub events: Vec<Event>,
     /// Who chooses the torques.
     pub control: Control,
+    /// What a closed loop's controller measures (exact by default; an open loop has none).
+    pub sensors: SensorSettings,
 }
 
 impl RunConfig {
@@ -276,6 +282,13 @@ pub fn check_config<M: GeneratedModel<N>, const N: usize>(
     }
     if !config.damping.is_empty() {
         sized("plant.damping", M::MODES, config.damping.len())?;
+    }
+    if !config.stiffness_scale.is_empty() {
+        sized(
+            "plant.stiffness_scale",
+            Shape::of::<M, N>().flexible_links(),
+            config.stiffness_scale.len(),
+        )?;
     }
     let ordered = config.events.windows(2).all(|w| w[0].sample < w[1].sample);
     let inside = config

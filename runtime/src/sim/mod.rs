@@ -6,4 +6,5 @@ pub mod engine;
 pub mod events;
 pub mod open_loop;
 pub mod output;
+pub mod sensors;
 pub mod vibration;
