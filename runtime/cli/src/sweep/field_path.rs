@@ -31,6 +31,17 @@ fn segments(path: &str) -> Option<Vec<Segment<'_>>> {
         .collect()
 }
 
+/// Segments written back as a path.
+fn render(segs: &[Segment<'_>]) -> String {
+    segs.iter()
+        .map(|s| {
+            let idx: String = s.indices.iter().map(|i| format!("[{i}]")).collect();
+            format!("{}{idx}", s.key)
+        })
+        .collect::<Vec<_>>()
+        .join(".")
+}
+
 /// True when `path` is a well-formed dotted path with optional `[i]` indices.
 pub fn is_well_formed(path: &str) -> bool {
     segments(path).is_some()
@@ -46,14 +57,7 @@ pub fn set(doc: &mut DocumentMut, path: &str, value: &Value) -> Result<(), Strin
     let mut table: &mut Table = doc.as_table_mut();
     let last = segs.len() - 1;
     for (n, seg) in segs.iter().enumerate() {
-        let walked = segs[..=n]
-            .iter()
-            .map(|s| {
-                let idx: String = s.indices.iter().map(|i| format!("[{i}]")).collect();
-                format!("{}{idx}", s.key)
-            })
-            .collect::<Vec<_>>()
-            .join(".");
+        let walked = render(&segs[..=n]);
         if n == last && seg.indices.is_empty() {
             return assign(table, seg.key, value);
         }
@@ -117,14 +121,7 @@ pub fn set(doc: &mut DocumentMut, path: &str, value: &Value) -> Result<(), Strin
 
 /// Continues [`set`] inside an element of an array of tables.
 fn descend(table: &mut Table, rest: &[Segment<'_>], value: &Value) -> Result<(), String> {
-    let path = rest
-        .iter()
-        .map(|s| {
-            let idx: String = s.indices.iter().map(|i| format!("[{i}]")).collect();
-            format!("{}{idx}", s.key)
-        })
-        .collect::<Vec<_>>()
-        .join(".");
+    let path = render(rest);
     let mut doc = DocumentMut::new();
     *doc.as_table_mut() = std::mem::take(table);
     let r = set(&mut doc, &path, value);
