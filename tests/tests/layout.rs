@@ -12,7 +12,7 @@ const LAYERS: [&str; 7] = [
 ];
 
 /// Every dependency the library may have, and why: a new one is a decision, made here.
-const LIBRARY_DEPENDENCIES: [(&str, &str); 6] = [
+const LIBRARY_DEPENDENCIES: [(&str, &str); 8] = [
     (
         "flexarm-input",
         "reading model and scenario files with located errors",
@@ -28,6 +28,14 @@ const LIBRARY_DEPENDENCIES: [(&str, &str); 6] = [
         "faer",
         "design-time eigendecompositions (dynamics::modal_analysis); default features off: \
          no rayon threads, rand, npy or sparse code in a flight library",
+    ),
+    (
+        "rand_chacha",
+        "the seeded, portable noise stream of sim::sensors (the same numbers on every platform)",
+    ),
+    (
+        "rand_distr",
+        "Gaussian sensor noise (sim::sensors), on that stream",
     ),
 ];
 
