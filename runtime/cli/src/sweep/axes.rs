@@ -490,8 +490,12 @@ pub(super) fn check(src: &Source, k: usize, raw: RawAxis) -> Result<Axis, InputE
             Distribution::Uniform { .. } => false,
         };
         if narrow {
+            let name = match d {
+                Distribution::Normal { .. } => "normal.max",
+                _ => "log_normal.max",
+            };
             return Err(src.error(
-                &field("max"),
+                &field(name),
                 "the bounds are narrower than 1e-3 standard deviations; use values = [...] for a fixed value",
             ));
         }
