@@ -4,19 +4,22 @@
 //! dimension derived in one place from the crate's own shape. The top of the runtime's layers.
 
 use crate::control::design::Designer;
+use crate::dynamics::batch::BatchDynamics;
 use crate::model::evaluation::{EvalError, Evaluation};
 use crate::model::Shape;
 use crate::sim::engine::{Outcome, Progress, RunConfig, SimError};
 
 /// A registered model behind a pointer: what the CLI and other by-name users need, with the
 /// dimensions fixed inside by [`generated_model!`](crate::generated_model).
-pub trait AnyModel: Designer + Sync {
+pub trait AnyModel: Designer + BatchDynamics + Sync {
     /// Model name (the model file's stem).
     fn name(&self) -> &'static str;
     /// Coordinate names in ζ order.
     fn coordinates(&self) -> &'static [&'static str];
     /// The model's dimensions.
     fn shape(&self) -> Shape;
+    /// The diagonal of K in ζ order (zero on rigid coordinates).
+    fn stiffness(&self) -> &'static [f64];
     /// M0, Cm, H0, CH, K, the payload point r_p and its Jacobian J_p at (ζ, ζ̇), and M, H at
     /// `payload` when given.
     fn evaluate(
@@ -151,6 +154,73 @@ macro_rules! generated_model {
             }
         }
 
+        impl $crate::dynamics::batch::BatchDynamics for $ty {
+            fn mass_matrix(&self, zeta: &[f64], out: $crate::dynamics::batch::Parts<'_>) {
+                $crate::dynamics::batch::mass_matrix::<$ty, { $krate::DOF }>(zeta, out)
+            }
+            fn coriolis_matrix(
+                &self,
+                zeta: &[f64],
+                zeta_dot: &[f64],
+                out: $crate::dynamics::batch::Parts<'_>,
+            ) {
+                $crate::dynamics::batch::coriolis_matrix::<$ty, { $krate::DOF }>(
+                    zeta, zeta_dot, out,
+                )
+            }
+            fn coriolis_forces(
+                &self,
+                zeta: &[f64],
+                zeta_dot: &[f64],
+                out: $crate::dynamics::batch::Parts<'_>,
+            ) {
+                $crate::dynamics::batch::coriolis_forces::<$ty, { $krate::DOF }>(
+                    zeta, zeta_dot, out,
+                )
+            }
+            fn mass_matrix_partials(&self, zeta: &[f64], out: $crate::dynamics::batch::Parts<'_>) {
+                $crate::dynamics::batch::mass_matrix_partials::<$ty, { $krate::DOF }>(zeta, out)
+            }
+            fn payload_position(&self, zeta: &[f64], out: &mut [f64]) {
+                $crate::dynamics::batch::payload_position::<$ty, { $krate::DOF }>(zeta, out)
+            }
+            fn payload_jacobian(&self, zeta: &[f64], out: &mut [f64]) {
+                $crate::dynamics::batch::payload_jacobian::<$ty, { $krate::DOF }>(zeta, out)
+            }
+            fn forward_dynamics(
+                &self,
+                zeta: &[f64],
+                zeta_dot: &[f64],
+                tau: &[f64],
+                payload: f64,
+                out: &mut [f64],
+            ) -> Result<(), $crate::dynamics::batch::BatchError> {
+                $crate::dynamics::batch::forward_dynamics::<$ty, { $krate::DOF }>(
+                    zeta, zeta_dot, tau, payload, out,
+                )
+            }
+            fn joint_space(
+                &self,
+                zeta: &[f64],
+                zeta_dot: &[f64],
+                payload: f64,
+            ) -> Result<
+                $crate::dynamics::batch::JointSpaceValues,
+                $crate::dynamics::plant::PlantError,
+            > {
+                let z: &[f64; $krate::DOF] = zeta.try_into().expect("ζ has N values");
+                let zd: &[f64; $krate::DOF] = zeta_dot.try_into().expect("ζ̇ has N values");
+                $crate::dynamics::batch::joint_space::<
+                    $ty,
+                    { $krate::DOF },
+                    { $krate::JOINTS + $krate::MODES },
+                    { $krate::JOINTS },
+                    { $krate::MODES },
+                    { 2 * $krate::MODES },
+                >(z, zd, payload)
+            }
+        }
+
         impl $crate::catalog::AnyModel for $ty {
             fn name(&self) -> &'static str {
                 $name
@@ -160,6 +230,9 @@ macro_rules! generated_model {
             }
             fn shape(&self) -> $crate::model::Shape {
                 $crate::model::Shape::of::<$ty, { $krate::DOF }>()
+            }
+            fn stiffness(&self) -> &'static [f64] {
+                &$krate::STIFFNESS
             }
             fn evaluate(
                 &self,

@@ -10,7 +10,7 @@ use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
 use flexarm::sim::output::write_outputs;
-use flexarm_cli::reproduce::{self, ReproduceError};
+use flexarm_cli::reproduce::{self, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;
 use flexarm_cli::sweep::{merge, runner, SweepError};
@@ -315,7 +315,6 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
 }
 
 fn reproduce(scenarios: &Path, out: &Path, duration: Option<f64>) -> ExitCode {
-    const PROFILES: [&str; 4] = ["paper", "improved", "capture", "stiffness"];
     if let Some(d) = duration {
         if !(d.is_finite() && d > 0.0) {
             eprintln!("error: --duration: must be a time in s > 0, got {d}");

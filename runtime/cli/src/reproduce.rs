@@ -11,6 +11,9 @@ use flexarm::sim::output::{to_json, write_atomic, write_outputs};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+/// The profiles `flexarm reproduce` runs: the directories under the scenarios directory.
+pub const PROFILES: [&str; 4] = ["paper", "improved", "capture", "stiffness"];
+
 /// One profile's runs: name → metrics.
 pub type Profile = BTreeMap<String, RunMetrics>;
 

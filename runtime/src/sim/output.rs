@@ -253,6 +253,11 @@ impl Trajectory {
         self.data.extend_from_slice(row);
     }
 
+    /// The column names and the values, row-major (rows × width).
+    pub fn into_parts(self) -> (Vec<String>, Vec<f64>) {
+        (self.columns, self.data)
+    }
+
     /// Row `i`.
     pub fn row(&self, i: usize) -> &[f64] {
         &self.data[i * self.width()..(i + 1) * self.width()]
