@@ -126,3 +126,91 @@ fn runtime_modules_depend_downwards_only() {
         }
     }
 }
+
+/// The crates a Python binding brings; only `flexarm-python` may reach them.
+const PYTHON_CRATES: [&str; 6] = [
+    "pyo3",
+    "pyo3-build-config",
+    "pyo3-ffi",
+    "pyo3-macros",
+    "numpy",
+    "ndarray",
+];
+
+/// Every package `root` reaches in Cargo.lock (itself included).
+fn locked_closure(lock: &toml::Table, root: &str) -> BTreeSet<String> {
+    let packages = lock["package"].as_array().expect("[[package]]");
+    let deps_of = |name: &str| -> Vec<String> {
+        packages
+            .iter()
+            .filter(|p| p["name"].as_str() == Some(name))
+            .flat_map(|p| {
+                p.get("dependencies")
+                    .and_then(toml::Value::as_array)
+                    .cloned()
+                    .unwrap_or_default()
+            })
+            // "name" or "name version" when two versions are locked.
+            .filter_map(|d| {
+                d.as_str()
+                    .map(|s| s.split(' ').next().unwrap_or(s).to_string())
+            })
+            .collect()
+    };
+    let mut seen = BTreeSet::new();
+    let mut todo = vec![root.to_string()];
+    while let Some(name) = todo.pop() {
+        if seen.insert(name.clone()) {
+            todo.extend(deps_of(&name));
+        }
+    }
+    seen
+}
+
+#[test]
+fn the_python_bindings_stay_in_their_crate() {
+    let lock = std::fs::read_to_string(workspace_root().join("Cargo.lock")).expect("Cargo.lock");
+    let lock: toml::Table = lock.parse().expect("TOML");
+    let python = locked_closure(&lock, "flexarm-python");
+    for krate in ["pyo3", "numpy"] {
+        assert!(python.contains(krate), "flexarm-python binds with {krate}");
+    }
+    for library in [
+        "flexarm",
+        "flexarm-input",
+        "flexarm-registry",
+        "flexarm-cli",
+        "flexarm-codegen",
+    ] {
+        let reached = locked_closure(&lock, library);
+        assert!(reached.len() > 1, "{library} is in Cargo.lock");
+        for krate in PYTHON_CRATES.iter().chain(&["flexarm-python"]) {
+            assert!(
+                !reached.contains(*krate),
+                "{library} reaches {krate}: the bindings must add nothing to a library's tree"
+            );
+        }
+    }
+    // And `cargo test --workspace` needs no Python: PyO3 and NumPy are optional, behind the
+    // `python` feature that only maturin (pyproject.toml) turns on.
+    let manifest = std::fs::read_to_string(workspace_root().join("runtime/python/Cargo.toml"))
+        .expect("runtime/python/Cargo.toml");
+    let manifest: toml::Table = manifest.parse().expect("TOML");
+    for krate in ["pyo3", "numpy"] {
+        assert_eq!(
+            manifest["dependencies"][krate]["optional"].as_bool(),
+            Some(true),
+            "{krate} is optional"
+        );
+    }
+    let features = manifest["features"].as_table().expect("[features]");
+    assert!(!features.contains_key("default"), "no default features");
+    let pyproject = std::fs::read_to_string(workspace_root().join("runtime/python/pyproject.toml"))
+        .expect("pyproject.toml");
+    let pyproject: toml::Table = pyproject.parse().expect("TOML");
+    assert_eq!(
+        pyproject["tool"]["maturin"]["features"].as_array(),
+        Some(&vec![toml::Value::from("python")]),
+        "maturin builds with the python feature"
+    );
+}

@@ -1,0 +1,430 @@
+//! `flexarm.Model`: a registered model's generated functions over NumPy arrays. Each takes one
+//! state (N,) or a batch (K, N) and loops over the batch in Rust at the model's fixed size,
+//! the interpreter released (other Python threads run meanwhile).
+
+use crate::arrays::{array, same_count, vectors, Expected, Vectors};
+use flexarm::catalog::AnyModel;
+use flexarm::dynamics::batch::{JointSpaceValues, Parts};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple};
+
+/// A registered model by name: its shape and its generated functions.
+#[pyclass(frozen, module = "flexarm", name = "Model")]
+pub struct Model {
+    inner: &'static dyn AnyModel,
+}
+
+impl Model {
+    fn expected(&self, arg: &'static str) -> Expected<'static> {
+        Expected {
+            arg,
+            len: self.inner.shape().dof,
+            names: self.inner.coordinates(),
+            model: self.inner.name(),
+        }
+    }
+
+    fn states<'py>(&self, arg: &'static str, obj: &Bound<'py, PyAny>) -> PyResult<Vectors<'py>> {
+        vectors(obj, self.expected(arg))
+    }
+
+    /// ζ and ζ̇, one or a batch alike.
+    fn state_pairs<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        zeta_dot: &Bound<'py, PyAny>,
+    ) -> PyResult<(Vectors<'py>, Vectors<'py>)> {
+        let z = self.states("zeta", zeta)?;
+        let zd = self.states("zeta_dot", zeta_dot)?;
+        same_count(&z, &zd, "zeta_dot", "zeta")?;
+        Ok((z, zd))
+    }
+
+    fn dof(&self) -> usize {
+        self.inner.shape().dof
+    }
+}
+
+/// Runs `f` on the outputs: M at the payload when one is given, else the tuple (zero part,
+/// payload regressor). A batch runs with the interpreter released.
+fn parts<'py>(
+    py: Python<'py>,
+    batch: Option<usize>,
+    per: &[usize],
+    payload: Option<f64>,
+    f: impl FnOnce(Parts<'_>) + Send,
+) -> PyResult<Bound<'py, PyAny>> {
+    let len = batch.unwrap_or(1) * per.iter().product::<usize>();
+    match payload {
+        Some(m) => {
+            let mut total = vec![0.0; len];
+            let out = Parts::AtPayload {
+                payload: m,
+                total: &mut total,
+            };
+            if batch.is_some() {
+                py.detach(|| f(out));
+            } else {
+                f(out);
+            }
+            Ok(array(py, batch, per, total))
+        }
+        None => {
+            let (mut zero, mut regressor) = (vec![0.0; len], vec![0.0; len]);
+            let out = Parts::Split {
+                zero: &mut zero,
+                regressor: &mut regressor,
+            };
+            if batch.is_some() {
+                py.detach(|| f(out));
+            } else {
+                f(out);
+            }
+            let items = [
+                array(py, batch, per, zero),
+                array(py, batch, per, regressor),
+            ];
+            Ok(PyTuple::new(py, items)?.into_any())
+        }
+    }
+}
+
+#[pymethods]
+impl Model {
+    /// The registered model `name` (see `flexarm.models()`).
+    #[new]
+    fn new(name: &str) -> PyResult<Self> {
+        flexarm_registry::find(name)
+            .map(|inner| Model { inner })
+            .ok_or_else(|| {
+                PyValueError::new_err(format!("name: {}", flexarm_registry::unknown(name)))
+            })
+    }
+
+    /// The model's name (its model file's stem).
+    #[getter]
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+
+    /// Coordinate names in ζ order.
+    #[getter]
+    fn coordinates(&self) -> Vec<&'static str> {
+        self.inner.coordinates().to_vec()
+    }
+
+    /// The diagonal of K (N,): modal stiffness on the modal coordinates, zero elsewhere.
+    #[getter]
+    fn stiffness<'py>(&self, py: Python<'py>) -> Bound<'py, PyAny> {
+        array(py, None, &[self.dof()], self.inner.stiffness().to_vec())
+    }
+
+    /// N, the number of coordinates.
+    #[getter(dof)]
+    fn dof_getter(&self) -> usize {
+        self.dof()
+    }
+
+    /// Base coordinates (3 on a free-floating base: x0, y0, θ0; 0 on a fixed one).
+    #[getter]
+    fn base(&self) -> usize {
+        self.inner.shape().base
+    }
+
+    /// Joints (torque inputs).
+    #[getter]
+    fn joints(&self) -> usize {
+        self.inner.shape().joints
+    }
+
+    /// Modal coordinates.
+    #[getter]
+    fn modes(&self) -> usize {
+        self.inner.shape().modes
+    }
+
+    /// Modes of each link, in link order.
+    #[getter]
+    fn modes_per_link(&self) -> Vec<usize> {
+        self.inner.shape().modes_per_link.to_vec()
+    }
+
+    /// Link lengths (m), in link order.
+    #[getter]
+    fn link_lengths(&self) -> Vec<f64> {
+        self.inner.shape().link_lengths.to_vec()
+    }
+
+    /// True on a free-floating base.
+    #[getter]
+    fn free_floating(&self) -> bool {
+        self.inner.shape().free_floating
+    }
+
+    /// The model file's rated payload (kg; inf when unset).
+    #[getter]
+    fn max_payload(&self) -> f64 {
+        self.inner.shape().max_payload
+    }
+
+    fn __repr__(&self) -> String {
+        let s = self.inner.shape();
+        format!(
+            "Model({:?}: {} coordinates, {} joints, {} modes, {} base)",
+            self.inner.name(),
+            s.dof,
+            s.joints,
+            s.modes,
+            if s.free_floating {
+                "free-floating"
+            } else {
+                "fixed"
+            }
+        )
+    }
+
+    /// The mass matrix at ζ: M = M0 + m·Cm at `payload` m (kg), or the tuple (M0, Cm) without
+    /// one. ζ (N,) gives (N, N); a batch (K, N) gives (K, N, N).
+    #[pyo3(signature = (zeta, payload=None))]
+    fn mass_matrix<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let z = self.states("zeta", zeta)?;
+        let m = crate::arrays::payload(payload)?;
+        let (n, model, values) = (self.dof(), self.inner, z.values());
+        parts(py, z.batch, &[n, n], m, |out| {
+            model.mass_matrix(values, out)
+        })
+    }
+
+    /// The Coriolis matrix H(ζ, ζ̇) (Christoffel form), at `payload` or as (H0, CH); (N, N) or
+    /// (K, N, N).
+    #[pyo3(signature = (zeta, zeta_dot, payload=None))]
+    fn coriolis_matrix<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        zeta_dot: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
+        let m = crate::arrays::payload(payload)?;
+        let (n, model) = (self.dof(), self.inner);
+        let (zv, zdv) = (z.values(), zd.values());
+        parts(py, z.batch, &[n, n], m, |out| {
+            model.coriolis_matrix(zv, zdv, out)
+        })
+    }
+
+    /// The Coriolis forces H(ζ, ζ̇)·ζ̇, at `payload` or as (H0·ζ̇, CH·ζ̇); (N,) or (K, N).
+    #[pyo3(signature = (zeta, zeta_dot, payload=None))]
+    fn coriolis_forces<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        zeta_dot: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
+        let m = crate::arrays::payload(payload)?;
+        let (n, model) = (self.dof(), self.inner);
+        let (zv, zdv) = (z.values(), zd.values());
+        parts(py, z.batch, &[n], m, |out| {
+            model.coriolis_forces(zv, zdv, out)
+        })
+    }
+
+    /// ∂M/∂ζₖ at `payload`, or (∂M0/∂ζₖ, ∂Cm/∂ζₖ): index [k, i, j], shape (N, N, N) or
+    /// (K, N, N, N).
+    #[pyo3(signature = (zeta, payload=None))]
+    fn mass_matrix_partials<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let z = self.states("zeta", zeta)?;
+        let m = crate::arrays::payload(payload)?;
+        let (n, model, values) = (self.dof(), self.inner, z.values());
+        parts(py, z.batch, &[n, n, n], m, |out| {
+            model.mass_matrix_partials(values, out)
+        })
+    }
+
+    /// The payload point r_p(ζ) (m), [x, y]: (2,) or (K, 2).
+    fn payload_position<'py>(&self, zeta: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let z = self.states("zeta", zeta)?;
+        let mut out = vec![0.0; 2 * z.count()];
+        let (model, values) = (self.inner, z.values());
+        if z.batch.is_some() {
+            py.detach(|| model.payload_position(values, &mut out));
+        } else {
+            model.payload_position(values, &mut out);
+        }
+        Ok(array(py, z.batch, &[2], out))
+    }
+
+    /// Its Jacobian J_p = ∂r_p/∂ζ (rows x, y): (2, N) or (K, 2, N); Cm = J_pᵀ J_p.
+    fn payload_jacobian<'py>(&self, zeta: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let z = self.states("zeta", zeta)?;
+        let n = self.dof();
+        let mut out = vec![0.0; 2 * n * z.count()];
+        let (model, values) = (self.inner, z.values());
+        if z.batch.is_some() {
+            py.detach(|| model.payload_jacobian(values, &mut out));
+        } else {
+            model.payload_jacobian(values, &mut out);
+        }
+        Ok(array(py, z.batch, &[2, n], out))
+    }
+
+    /// ζ̈ from M ζ̈ = Bτ − Hζ̇ − Kζ at payload mass `payload` (kg), τ the joint torques
+    /// (joints,) or (K, joints); the model's K, no damping or disturbance. (N,) or (K, N).
+    fn forward_dynamics<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        zeta_dot: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        payload: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = zeta.py();
+        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
+        let joints = self.inner.shape().joints;
+        let names: Vec<String> = (1..=joints).map(|j| format!("tau{j}")).collect();
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        let t = vectors(
+            tau,
+            Expected {
+                arg: "tau",
+                len: joints,
+                names: &names,
+                model: self.inner.name(),
+            },
+        )?;
+        same_count(&z, &t, "tau", "zeta")?;
+        let m = crate::arrays::payload(Some(payload))?.ok_or_else(|| {
+            PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None")
+        })?;
+        let mut out = vec![0.0; self.dof() * z.count()];
+        let model = self.inner;
+        let (zv, zdv, tv) = (z.values(), zd.values(), t.values());
+        let result = if z.batch.is_some() {
+            py.detach(|| model.forward_dynamics(zv, zdv, tv, m, &mut out))
+        } else {
+            model.forward_dynamics(zv, zdv, tv, m, &mut out)
+        };
+        result.map_err(|e| match z.batch {
+            Some(_) => PyValueError::new_err(format!("zeta[{}]: {}", e.index, e.source)),
+            None => PyValueError::new_err(format!("zeta: {}", e.source)),
+        })?;
+        Ok(array(py, z.batch, &[self.dof()], out))
+    }
+
+    /// The joint-space model at payload mass `payload` (docs/model.md §3): a dict of M* and H*
+    /// (at ζ̇, zero when not given) over ν = (θ, q), and, on a model with modes, the
+    /// singular-perturbation pieces at θ, θ̇ with q = 0 (paper eqs. 4–11, 43): mu, k_tilde,
+    /// m_rr, h_rr, h_fr, n_rr, n_rf, n_fr, n_ff, a_f, b_f. A batch stacks each along axis 0.
+    #[pyo3(signature = (zeta, payload, zeta_dot=None))]
+    fn joint_space<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        payload: &Bound<'py, PyAny>,
+        zeta_dot: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let py = zeta.py();
+        let z = self.states("zeta", zeta)?;
+        let n = self.dof();
+        let zd = match zeta_dot.filter(|o| !o.is_none()) {
+            Some(obj) => {
+                let zd = self.states("zeta_dot", obj)?;
+                same_count(&z, &zd, "zeta_dot", "zeta")?;
+                zd.values().to_vec()
+            }
+            None => vec![0.0; z.values().len()],
+        };
+        let m = crate::arrays::payload(Some(payload))?.ok_or_else(|| {
+            PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None")
+        })?;
+        let (model, values, batch, count) = (self.inner, z.values(), z.batch, z.count());
+        let evaluate = || -> Result<Vec<JointSpaceValues>, String> {
+            (0..count)
+                .map(|s| {
+                    model
+                        .joint_space(&values[s * n..(s + 1) * n], &zd[s * n..(s + 1) * n], m)
+                        .map_err(|e| match batch {
+                            Some(_) => format!("zeta[{s}]: {e}"),
+                            None => format!("zeta: {e}"),
+                        })
+                })
+                .collect()
+        };
+        let all = if z.batch.is_some() {
+            py.detach(evaluate)
+        } else {
+            evaluate()
+        }
+        .map_err(PyValueError::new_err)?;
+        joint_space_dict(py, z.batch, &all)
+    }
+}
+
+/// The pieces of every state, each stacked along a leading axis for a batch.
+fn joint_space_dict<'py>(
+    py: Python<'py>,
+    batch: Option<usize>,
+    all: &[JointSpaceValues],
+) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    let Some(first) = all.first() else {
+        return Ok(dict);
+    };
+    let (nr, nf) = (first.joints, first.modes);
+    let nv = nr + nf;
+    let stack = |pick: &dyn Fn(&JointSpaceValues) -> &[f64], per: &[usize]| {
+        let data: Vec<f64> = all.iter().flat_map(|v| pick(v).iter().copied()).collect();
+        array(py, batch, per, data)
+    };
+    dict.set_item("m_star", stack(&|v| &v.m_star, &[nv, nv]))?;
+    dict.set_item("h_star", stack(&|v| &v.h_star, &[nv, nv]))?;
+    if first.singular_perturbation.is_none() {
+        return Ok(dict);
+    }
+    let sp = |v: &JointSpaceValues| {
+        v.singular_perturbation
+            .as_ref()
+            .expect("every state of a model with modes has them")
+            .clone()
+    };
+    let pieces: Vec<_> = all.iter().map(sp).collect();
+    let stack_sp =
+        |pick: &dyn Fn(&flexarm::dynamics::batch::SingularPerturbationValues) -> &[f64],
+         per: &[usize]| {
+            let data: Vec<f64> = pieces
+                .iter()
+                .flat_map(|v| pick(v).iter().copied())
+                .collect();
+            array(py, batch, per, data)
+        };
+    let mu: Vec<f64> = pieces.iter().map(|p| p.mu).collect();
+    match batch {
+        Some(_) => dict.set_item("mu", array(py, batch, &[], mu))?,
+        None => dict.set_item("mu", mu[0])?,
+    }
+    dict.set_item("k_tilde", stack_sp(&|p| &p.k_tilde, &[nf, nf]))?;
+    dict.set_item("m_rr", stack_sp(&|p| &p.m_rr, &[nr, nr]))?;
+    dict.set_item("h_rr", stack_sp(&|p| &p.h_rr, &[nr, nr]))?;
+    dict.set_item("h_fr", stack_sp(&|p| &p.h_fr, &[nf, nr]))?;
+    dict.set_item("n_rr", stack_sp(&|p| &p.n_rr, &[nr, nr]))?;
+    dict.set_item("n_rf", stack_sp(&|p| &p.n_rf, &[nr, nf]))?;
+    dict.set_item("n_fr", stack_sp(&|p| &p.n_fr, &[nf, nr]))?;
+    dict.set_item("n_ff", stack_sp(&|p| &p.n_ff, &[nf, nf]))?;
+    dict.set_item("a_f", stack_sp(&|p| &p.a_f, &[2 * nf, 2 * nf]))?;
+    dict.set_item("b_f", stack_sp(&|p| &p.b_f, &[2 * nf, nr]))?;
+    Ok(dict)
+}
