@@ -116,6 +116,17 @@ def test_a_failed_run_is_a_simulation_error(root, tmp_path):
         flexarm.simulate(scenario)
 
 
+def test_a_run_outside_the_models_validity_warns(cli, root, tmp_path):
+    scenario = shortened(root, "scenarios/improved/w-ann-dm5.toml", tmp_path, 1.0)
+    done = cli("simulate", scenario, "--out", tmp_path / "cli")
+    with pytest.warns(flexarm.ValidityWarning) as caught:
+        run = flexarm.simulate(scenario)
+    assert run.summary["valid"] is False
+    assert f"warning: {caught[0].message}" in done.stderr
+    paper = flexarm.simulate(shortened(root, SINUSOID, tmp_path, 0.2))
+    assert "valid" not in paper.summary, "an open-loop run is not judged"
+
+
 def test_momentum_is_conserved_along_a_free_floating_run(root, tmp_path):
     """Joint torques are internal: from rest, p = M(ζ)ζ̇ stays zero in x and y and the angular
     momentum about the origin, (Mζ̇)θ0 + x0·py − y0·px, too (docs/model.md §2). Computed here

@@ -22,7 +22,10 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import numpy as np
 
 from . import _native
-from ._native import SOURCE_TREE, Model, SimulationError, __version__, models
+from ._native import Model, SimulationError, __version__, models
+
+#: The source tree the package was built from (its scenarios/, campaigns/, models/).
+SOURCE_TREE = os.path.normpath(_native.SOURCE_TREE)
 
 __all__ = [
     "Model",
@@ -73,12 +76,11 @@ def simulate(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLik
         scenario = dict(scenario)
     columns, values, summary_text = _native.simulate(scenario, None if out is None else os.fspath(out))
     summary = json.loads(summary_text)
-    vibration = summary.get("vibration")
-    if vibration is not None and not vibration.get("valid", True):
-        worst = max(vibration["peak_deflection_ratio"])
+    if summary.get("valid") is False:
+        worst = max(summary["peak_deflection_ratio"])
         warnings.warn(
             f"{summary['scenario']}: a link deflected by {100 * worst:.1f} % of its length "
-            f"(peak |w|/l {worst:.3f} > {vibration['validity_limit']}): outside the "
+            f"(peak |w|/l {worst:.3f} > {summary['validity_limit']}): outside the "
             "small-deflection model's validity (docs/model.md §10)",
             ValidityWarning,
             stacklevel=2,
@@ -91,7 +93,7 @@ def _source_directory(name: str) -> str:
     if not os.path.isdir(path):
         raise ValueError(
             f"{name}: no {name}/ directory in the source tree this package was built from "
-            f"({os.path.normpath(SOURCE_TREE)}); pass {name}=DIR"
+            f"({SOURCE_TREE}); pass {name}=DIR"
         )
     return path
 
