@@ -152,6 +152,12 @@ pub fn payload(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
     }
 }
 
+/// A payload mass argument that must be given: a finite number ≥ 0 (kg).
+pub fn required_payload(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    payload(Some(obj))?
+        .ok_or_else(|| PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None"))
+}
+
 /// `data` as an array of shape (K, per…) for a batch, (per…) for one.
 pub fn array<'py>(
     py: Python<'py>,

@@ -44,6 +44,39 @@ impl Model {
     fn dof(&self) -> usize {
         self.inner.shape().dof
     }
+
+    /// A function of ζ whose result has `dims` axes of N per state (M: 2, ∂M/∂ζ: 3).
+    fn of_states<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+        dims: usize,
+        f: fn(&dyn AnyModel, &[f64], Parts<'_>),
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let z = self.states("zeta", zeta)?;
+        let m = crate::arrays::payload(payload)?;
+        let (model, values) = (self.inner, z.values());
+        parts(zeta.py(), z.batch, &vec![self.dof(); dims], m, |out| {
+            f(model, values, out)
+        })
+    }
+
+    /// A function of ζ and ζ̇ whose result has `dims` axes of N per state (H: 2, Hζ̇: 1).
+    fn of_pairs<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        zeta_dot: &Bound<'py, PyAny>,
+        payload: Option<&Bound<'py, PyAny>>,
+        dims: usize,
+        f: fn(&dyn AnyModel, &[f64], &[f64], Parts<'_>),
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
+        let m = crate::arrays::payload(payload)?;
+        let (model, zv, zdv) = (self.inner, z.values(), zd.values());
+        parts(zeta.py(), z.batch, &vec![self.dof(); dims], m, |out| {
+            f(model, zv, zdv, out)
+        })
+    }
 }
 
 /// Runs `f` on the outputs: M at the payload when one is given, else the tuple (zero part,
@@ -192,13 +225,7 @@ impl Model {
         zeta: &Bound<'py, PyAny>,
         payload: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let py = zeta.py();
-        let z = self.states("zeta", zeta)?;
-        let m = crate::arrays::payload(payload)?;
-        let (n, model, values) = (self.dof(), self.inner, z.values());
-        parts(py, z.batch, &[n, n], m, |out| {
-            model.mass_matrix(values, out)
-        })
+        self.of_states(zeta, payload, 2, |m, z, out| m.mass_matrix(z, out))
     }
 
     /// The Coriolis matrix H(ζ, ζ̇) (Christoffel form), at `payload` or as (H0, CH); (N, N) or
@@ -210,13 +237,8 @@ impl Model {
         zeta_dot: &Bound<'py, PyAny>,
         payload: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let py = zeta.py();
-        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
-        let m = crate::arrays::payload(payload)?;
-        let (n, model) = (self.dof(), self.inner);
-        let (zv, zdv) = (z.values(), zd.values());
-        parts(py, z.batch, &[n, n], m, |out| {
-            model.coriolis_matrix(zv, zdv, out)
+        self.of_pairs(zeta, zeta_dot, payload, 2, |m, z, zd, out| {
+            m.coriolis_matrix(z, zd, out)
         })
     }
 
@@ -228,13 +250,8 @@ impl Model {
         zeta_dot: &Bound<'py, PyAny>,
         payload: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let py = zeta.py();
-        let (z, zd) = self.state_pairs(zeta, zeta_dot)?;
-        let m = crate::arrays::payload(payload)?;
-        let (n, model) = (self.dof(), self.inner);
-        let (zv, zdv) = (z.values(), zd.values());
-        parts(py, z.batch, &[n], m, |out| {
-            model.coriolis_forces(zv, zdv, out)
+        self.of_pairs(zeta, zeta_dot, payload, 1, |m, z, zd, out| {
+            m.coriolis_forces(z, zd, out)
         })
     }
 
@@ -246,13 +263,7 @@ impl Model {
         zeta: &Bound<'py, PyAny>,
         payload: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let py = zeta.py();
-        let z = self.states("zeta", zeta)?;
-        let m = crate::arrays::payload(payload)?;
-        let (n, model, values) = (self.dof(), self.inner, z.values());
-        parts(py, z.batch, &[n, n, n], m, |out| {
-            model.mass_matrix_partials(values, out)
-        })
+        self.of_states(zeta, payload, 3, |m, z, out| m.mass_matrix_partials(z, out))
     }
 
     /// The payload point r_p(ζ) (m), [x, y]: (2,) or (K, 2).
@@ -308,9 +319,7 @@ impl Model {
             },
         )?;
         same_count(&z, &t, "tau", "zeta")?;
-        let m = crate::arrays::payload(Some(payload))?.ok_or_else(|| {
-            PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None")
-        })?;
+        let m = crate::arrays::required_payload(payload)?;
         let mut out = vec![0.0; self.dof() * z.count()];
         let model = self.inner;
         let (zv, zdv, tv) = (z.values(), zd.values(), t.values());
@@ -348,9 +357,7 @@ impl Model {
             }
             None => vec![0.0; z.values().len()],
         };
-        let m = crate::arrays::payload(Some(payload))?.ok_or_else(|| {
-            PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None")
-        })?;
+        let m = crate::arrays::required_payload(payload)?;
         let (model, values, batch, count) = (self.inner, z.values(), z.batch, z.count());
         let evaluate = || -> Result<Vec<JointSpaceValues>, String> {
             (0..count)
