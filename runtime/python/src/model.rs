@@ -377,7 +377,8 @@ impl Model {
             evaluate()
         }
         .map_err(PyValueError::new_err)?;
-        joint_space_dict(py, z.batch, &all)
+        let shape = self.inner.shape();
+        joint_space_dict(py, z.batch, (shape.joints, shape.modes), &all)
     }
 }
 
@@ -385,13 +386,10 @@ impl Model {
 fn joint_space_dict<'py>(
     py: Python<'py>,
     batch: Option<usize>,
+    (nr, nf): (usize, usize),
     all: &[JointSpaceValues],
 ) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    let Some(first) = all.first() else {
-        return Ok(dict);
-    };
-    let (nr, nf) = (first.joints, first.modes);
     let nv = nr + nf;
     let stack = |pick: &dyn Fn(&JointSpaceValues) -> &[f64], per: &[usize]| {
         let data: Vec<f64> = all.iter().flat_map(|v| pick(v).iter().copied()).collect();
@@ -399,7 +397,7 @@ fn joint_space_dict<'py>(
     };
     dict.set_item("m_star", stack(&|v| &v.m_star, &[nv, nv]))?;
     dict.set_item("h_star", stack(&|v| &v.h_star, &[nv, nv]))?;
-    if first.singular_perturbation.is_none() {
+    if nf == 0 {
         return Ok(dict);
     }
     let sp = |v: &JointSpaceValues| {

@@ -101,6 +101,10 @@ def test_a_batch_equals_its_states_one_by_one(name):
             assert np.array_equal(js[key][s], value), key
     empty = model.mass_matrix(np.zeros((0, model.dof)), payload=1.0)
     assert empty.shape == (0, model.dof, model.dof)
+    nv = model.dof - model.base
+    none = model.joint_space(np.zeros((0, model.dof)), 1.0)
+    assert none["m_star"].shape == (0, nv, nv)
+    assert set(none) == set(js)
 
 
 @pytest.mark.parametrize("name", MODELS)
