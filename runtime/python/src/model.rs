@@ -201,6 +201,13 @@ impl Model {
         self.inner.shape().max_payload
     }
 
+    /// Pickled by name (for multiprocessing and joblib): the model is the registry's.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> (Bound<'py, pyo3::types::PyType>, (&'static str,)) {
+        (slf.get_type(), (slf.get().inner.name(),))
+    }
+
     fn __repr__(&self) -> String {
         let s = self.inner.shape();
         format!(

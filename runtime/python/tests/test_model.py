@@ -205,6 +205,13 @@ def test_shapes_and_dtypes_are_refused_with_the_argument_named():
         flexarm.Model("nope")
 
 
+def test_a_model_pickles_by_name():
+    import pickle
+
+    model = pickle.loads(pickle.dumps(flexarm.Model("chain3")))
+    assert model.name == "chain3" and model.coordinates == flexarm.Model("chain3").coordinates
+
+
 def test_inputs_need_not_be_float64_arrays():
     model = flexarm.Model("shen2023")
     z = np.linspace(-0.1, 0.1, 9)
