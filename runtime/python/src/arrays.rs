@@ -3,7 +3,10 @@
 //! values with errors naming the argument; results move into NumPy without a copy.
 
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{IntoPyArray, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use numpy::{
+    IntoPyArray, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn,
+    PyUntypedArray, PyUntypedArrayMethods,
+};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -77,6 +80,17 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, expected: Expected<'_>) -> PyResult
     };
     if obj.is_none() {
         return Err(PyValueError::new_err(format!("{}, got None", wanted())));
+    }
+    // Arrays of another dtype convert only from real numbers (not bool, complex, text).
+    if let Ok(other) = obj.cast::<PyUntypedArray>() {
+        let dtype = other.dtype();
+        if !matches!(dtype.kind(), b'f' | b'i' | b'u') {
+            return Err(PyValueError::new_err(format!(
+                "{}, got an array of dtype {}",
+                wanted(),
+                dtype.str()?
+            )));
+        }
     }
     let array = match obj.cast::<PyArrayDyn<f64>>() {
         Ok(a) if a.is_c_contiguous() => a.clone(),

@@ -188,6 +188,8 @@ def test_shapes_and_dtypes_are_refused_with_the_argument_named():
         (lambda: model.mass_matrix(["a"] * 9), "zeta:", "got a list"),
         (lambda: model.mass_matrix(None), "zeta:", "got None"),
         (lambda: model.mass_matrix(3.0), "zeta:", "got shape ()"),
+        (lambda: model.mass_matrix(np.zeros(9, dtype=complex)), "zeta:", "got an array of dtype complex128"),
+        (lambda: model.mass_matrix(np.zeros(9, dtype=bool)), "zeta:", "got an array of dtype bool"),
         (lambda: model.mass_matrix([0.0] * 8 + [np.nan]), "zeta[8] (q22) must be finite", "got NaN"),
         (lambda: model.mass_matrix(np.full((3, 9), np.inf)), "zeta[0, 0] (x0) must be finite", "got inf"),
         (lambda: model.mass_matrix([0.0] * 9, payload=-1), "payload: must be a finite mass >= 0 kg", "-1"),
