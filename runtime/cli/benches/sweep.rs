@@ -27,6 +27,7 @@ fn run(campaign: &Campaign, jobs: usize) -> usize {
         jobs,
         keep_trajectories: false,
         progress: false,
+        stop: None,
     };
     let f = sweep(campaign, &options).expect("the sweep runs");
     assert_eq!(f.failures, 0);

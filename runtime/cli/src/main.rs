@@ -376,7 +376,9 @@ fn sweep_failed(e: &SweepError) -> ExitCode {
     eprintln!("error: {e}");
     match e {
         SweepError::Input(_) | SweepError::Refused(_) => ExitCode::from(2),
-        SweepError::Output(_) | SweepError::Plot(_) => ExitCode::from(1),
+        SweepError::Output(_) | SweepError::Plot(_) | SweepError::Interrupted(_) => {
+            ExitCode::from(1)
+        }
     }
 }
 
@@ -432,6 +434,7 @@ fn sweep(args: SweepArgs) -> ExitCode {
         jobs,
         keep_trajectories: args.keep_trajectories,
         progress: std::io::stderr().is_terminal(),
+        stop: None,
     };
     let start = std::time::Instant::now();
     match runner::sweep(&campaign, &options) {

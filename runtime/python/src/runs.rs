@@ -14,6 +14,12 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
+
+/// How often a sweep's caller looks for Ctrl-C.
+const SIGNAL_POLL: Duration = Duration::from_millis(50);
 
 /// The name a scenario given as a dict has in errors.
 const SCENARIO_DICT: &str = "<scenario dict>";
@@ -130,7 +136,8 @@ pub fn reproduce(
 
 /// Runs a campaign (a path to its file, or a dict with the file's tables, its relative paths
 /// taken from the working directory) into `out` as `flexarm sweep` does, resuming from its
-/// journal; returns (runs, runs from the journal, failed runs, figures written).
+/// journal; returns (runs, runs from the journal, failed runs, figures written). Ctrl-C stops
+/// it between runs (KeyboardInterrupt), the finished ones kept for the next call.
 #[pyfunction]
 #[pyo3(signature = (campaign, out, shard="0/1", jobs=None, keep_trajectories=false))]
 pub fn sweep(
@@ -141,12 +148,14 @@ pub fn sweep(
     keep_trajectories: bool,
 ) -> PyResult<(usize, usize, usize, Vec<String>)> {
     let py = campaign.py();
+    let stop = Arc::new(AtomicBool::new(false));
     let options = runner::Options {
         out,
         shard: Shard::parse(shard).map_err(|e| PyValueError::new_err(format!("shard: {e}")))?,
         jobs: threads(jobs)?,
         keep_trajectories,
         progress: false,
+        stop: Some(Arc::clone(&stop)),
     };
     let campaign = match campaign.cast::<PyDict>() {
         Ok(dict) => {
@@ -163,13 +172,32 @@ pub fn sweep(
             Campaign::from_file(&path).map_err(|e| errors::input(e, Origin::File))?
         }
     };
-    let finished = py
-        .detach(|| runner::sweep(&campaign, &options))
-        .map_err(|e| match e {
-            SweepError::Input(i) => errors::input(i, Origin::File),
-            SweepError::Refused(why) => PyValueError::new_err(why),
-            e => SimulationError::new_err(e.to_string()),
-        })?;
+    // On a worker thread, so this one can take Ctrl-C (KeyboardInterrupt) meanwhile: the
+    // sweep then stops starting runs, and its journal lets the same call resume.
+    let caller = std::thread::current();
+    let worker = std::thread::spawn(move || {
+        let result = runner::sweep(&campaign, &options);
+        caller.unpark();
+        result
+    });
+    let result = loop {
+        if worker.is_finished() {
+            break worker.join().map_err(|_| {
+                SimulationError::new_err("the sweep's thread panicked (a bug: please report it)")
+            })?;
+        }
+        py.detach(|| std::thread::park_timeout(SIGNAL_POLL));
+        if let Err(interrupt) = py.check_signals() {
+            stop.store(true, Ordering::Relaxed);
+            py.detach(|| worker.join()).ok();
+            return Err(interrupt);
+        }
+    };
+    let finished = result.map_err(|e| match e {
+        SweepError::Input(i) => errors::input(i, Origin::File),
+        SweepError::Refused(why) => PyValueError::new_err(why),
+        e => SimulationError::new_err(e.to_string()),
+    })?;
     Ok((
         finished.runs,
         finished.resumed,

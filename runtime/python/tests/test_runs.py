@@ -169,14 +169,14 @@ def test_reproduce_writes_what_the_command_writes(cli, root, tmp_path):
         flexarm.reproduce(duration=-1.0)
 
 
-def campaign_text(root: Path) -> str:
+def campaign_text(root: Path, duration: float = 0.3) -> str:
     w = root / "scenarios/improved/w-ann-dm5.toml"
     return f"""description = "python test campaign"
 seed = 3
 samples = 2
 
 [set]
-duration = 0.3
+duration = {duration}
 
 [[variants]]
 name = "W-ANN"
@@ -210,6 +210,32 @@ def test_sweep_writes_what_the_command_writes(cli, root, tmp_path):
     tomllib = pytest.importorskip("tomllib", reason="tomllib needs Python 3.11")
     as_dict = flexarm.sweep(tomllib.loads(campaign_text(root)), tmp_path / "dict", shard="1/2")
     assert as_dict.count == 2 and list(as_dict.runs["index"]) == [1, 3]
+
+
+def test_an_interrupted_sweep_resumes_to_the_same_files(cli, root, tmp_path):
+    import _thread
+    import threading
+
+    path = tmp_path / "campaign.toml"
+    # Runs long enough that the interrupt lands while some are still to start.
+    path.write_text(campaign_text(root, duration=1.0).replace("samples = 2", "samples = 6"))
+    cli("sweep", path, "--out", tmp_path / "cli")
+    journal = tmp_path / "py" / "journal.jsonl"
+
+    def interrupt_after_two_runs():
+        while not journal.exists() or journal.read_text().count("\n") < 2:
+            threading.Event().wait(0.01)
+        _thread.interrupt_main()
+
+    threading.Thread(target=interrupt_after_two_runs, daemon=True).start()
+    with pytest.raises(KeyboardInterrupt):
+        flexarm.sweep(path, tmp_path / "py", jobs=1)
+    done = journal.read_text().count("\n")
+    assert 2 <= done < 12, f"stopped between runs: {done} of 12 in the journal"
+    resumed = flexarm.sweep(path, tmp_path / "py")
+    assert resumed.resumed == done and resumed.count == 12
+    for name in ["campaign.json", "runs.csv", "summary.json"]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
 
 
 def test_bad_campaigns_and_arguments_are_value_errors(root, tmp_path):

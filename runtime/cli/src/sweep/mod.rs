@@ -33,6 +33,9 @@ pub enum SweepError {
     /// A figure could not be drawn (exit code 1).
     #[error(transparent)]
     Plot(#[from] crate::plots::PlotError),
+    /// Stopped on request ([`runner::Options::stop`]); the finished runs are in the journal.
+    #[error("{0}: interrupted; the finished runs are in its journal, and the same sweep into it resumes")]
+    Interrupted(String),
 }
 
 impl SweepError {

@@ -14,7 +14,8 @@ use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
 
 /// How a sweep runs.
 #[derive(Clone, Debug)]
@@ -29,6 +30,9 @@ pub struct Options {
     pub keep_trajectories: bool,
     /// Show a progress bar (a terminal).
     pub progress: bool,
+    /// When set (by another thread), no further run starts: the sweep ends with
+    /// [`SweepError::Interrupted`] once the running ones are in the journal, to resume later.
+    pub stop: Option<Arc<AtomicBool>>,
 }
 
 /// What a sweep did.
@@ -103,6 +107,13 @@ pub fn sweep(campaign: &Campaign, options: &Options) -> Result<Finished, SweepEr
     pool.install(|| {
         todo.par_iter()
             .try_for_each(|&i| -> Result<(), SweepError> {
+                if options
+                    .stop
+                    .as_ref()
+                    .is_some_and(|s| s.load(Ordering::Relaxed))
+                {
+                    return Err(SweepError::Interrupted(out.display().to_string()));
+                }
                 let row = execute(campaign, i, options);
                 let mut line = serde_json::to_string(&row).expect("rows serialise");
                 line.push('\n');
