@@ -9,7 +9,7 @@ use flexarm::catalog::AnyModel;
 use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
-use flexarm::sim::output::write_outputs;
+use flexarm::sim::output::{unusable_out_dir, write_outputs};
 use flexarm_cli::reproduce::{self, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;
@@ -154,19 +154,6 @@ fn number(s: &str) -> Result<f64, String> {
 fn bad_argument(arg: &str, value: &Path, why: &str, allowed: &str) -> ExitCode {
     eprintln!("error: {arg} {}: {why}; {allowed}", value.display());
     ExitCode::from(2)
-}
-
-/// Why an output directory cannot be used without even trying: it, or the nearest of its
-/// ancestors that exists, is not a directory.
-fn unusable_out_dir(dir: &Path) -> Option<String> {
-    let existing = dir.ancestors().find(|a| a.exists())?;
-    if existing.is_dir() {
-        None
-    } else if existing == dir {
-        Some("exists and is not a directory".into())
-    } else {
-        Some(format!("{} is not a directory", existing.display()))
-    }
 }
 
 /// clap's error (usage, unknown argument, invalid value) as one line: what is wrong, its

@@ -1,5 +1,5 @@
 //! NumPy arguments in, NumPy arrays out: a state argument is one N-vector or a (K, N) batch of
-//! float64 (anything `numpy.asarray(x, float64, "C")` makes one of), checked for shape and finite
+//! float64 (anything `numpy.require(x, float64, "CA")` makes one of: C order, aligned), checked for shape and finite
 //! values with errors naming the argument; results move into NumPy without a copy.
 
 use numpy::ndarray::{ArrayD, IxDyn};
@@ -7,7 +7,7 @@ use numpy::{
     IntoPyArray, PyArrayDescrMethods, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn,
     PyUntypedArray, PyUntypedArrayMethods,
 };
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyMemoryError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 
@@ -81,10 +81,10 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, expected: Expected<'_>) -> PyResult
     if obj.is_none() {
         return Err(PyValueError::new_err(format!("{}, got None", wanted())));
     }
-    // Arrays of another dtype convert only from real numbers (not bool, complex, text).
+    // Arrays of another dtype convert only from numbers (not bool, complex, text, times).
     if let Ok(other) = obj.cast::<PyUntypedArray>() {
         let dtype = other.dtype();
-        if !matches!(dtype.kind(), b'f' | b'i' | b'u') {
+        if !matches!(dtype.kind(), b'f' | b'i' | b'u' | b'O') {
             return Err(PyValueError::new_err(format!(
                 "{}, got an array of dtype {}",
                 wanted(),
@@ -93,9 +93,9 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, expected: Expected<'_>) -> PyResult
         }
     }
     let array = match obj.cast::<PyArrayDyn<f64>>() {
-        Ok(a) if a.is_c_contiguous() => a.clone(),
+        Ok(a) if a.is_c_contiguous() && a.data().is_aligned() => a.clone(),
         _ => numpy(py)?
-            .call_method1("asarray", (obj, "float64", "C"))
+            .call_method1("require", (obj, "float64", "CA"))
             .and_then(|a| Ok(a.cast_into::<PyArrayDyn<f64>>()?))
             .map_err(|e| {
                 let kind = obj
@@ -170,6 +170,29 @@ pub fn payload(obj: Option<&Bound<'_, PyAny>>) -> PyResult<Option<f64>> {
 pub fn required_payload(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
     payload(Some(obj))?
         .ok_or_else(|| PyValueError::new_err("payload: must be a finite mass >= 0 kg, got None"))
+}
+
+/// `len` zeros, or a `MemoryError` when they do not fit (where `vec!` would abort the process).
+pub fn zeros(len: usize) -> PyResult<Vec<f64>> {
+    if len == 0 {
+        return Ok(Vec::new());
+    }
+    let too_big = || {
+        PyMemoryError::new_err(format!(
+            "the result needs {len} numbers ({:.3} GB), more than can be allocated",
+            len as f64 * 8e-9
+        ))
+    };
+    let layout = std::alloc::Layout::array::<f64>(len).map_err(|_| too_big())?;
+    // SAFETY: a non-zero size; zeroed memory is a valid f64 array; a Vec may own an allocation
+    // of the global allocator made with its element's layout and capacity.
+    unsafe {
+        let ptr = std::alloc::alloc_zeroed(layout).cast::<f64>();
+        if ptr.is_null() {
+            return Err(too_big());
+        }
+        Ok(Vec::from_raw_parts(ptr, len, len))
+    }
 }
 
 /// `data` as an array of shape (K, per…) for a batch, (per…) for one.

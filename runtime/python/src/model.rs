@@ -2,7 +2,7 @@
 //! state (N,) or a batch (K, N) and loops over the batch in Rust at the model's fixed size,
 //! the interpreter released (other Python threads run meanwhile).
 
-use crate::arrays::{array, same_count, vectors, Expected, Vectors};
+use crate::arrays::{array, same_count, vectors, zeros, Expected, Vectors};
 use flexarm::catalog::AnyModel;
 use flexarm::dynamics::batch::{JointSpaceValues, Parts};
 use pyo3::exceptions::PyValueError;
@@ -91,7 +91,7 @@ fn parts<'py>(
     let len = batch.unwrap_or(1) * per.iter().product::<usize>();
     match payload {
         Some(m) => {
-            let mut total = vec![0.0; len];
+            let mut total = zeros(len)?;
             let out = Parts::AtPayload {
                 payload: m,
                 total: &mut total,
@@ -104,7 +104,7 @@ fn parts<'py>(
             Ok(array(py, batch, per, total))
         }
         None => {
-            let (mut zero, mut regressor) = (vec![0.0; len], vec![0.0; len]);
+            let (mut zero, mut regressor) = (zeros(len)?, zeros(len)?);
             let out = Parts::Split {
                 zero: &mut zero,
                 regressor: &mut regressor,
@@ -277,7 +277,7 @@ impl Model {
     fn payload_position<'py>(&self, zeta: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let py = zeta.py();
         let z = self.states("zeta", zeta)?;
-        let mut out = vec![0.0; 2 * z.count()];
+        let mut out = zeros(2 * z.count())?;
         let (model, values) = (self.inner, z.values());
         if z.batch.is_some() {
             py.detach(|| model.payload_position(values, &mut out));
@@ -292,7 +292,7 @@ impl Model {
         let py = zeta.py();
         let z = self.states("zeta", zeta)?;
         let n = self.dof();
-        let mut out = vec![0.0; 2 * n * z.count()];
+        let mut out = zeros(2 * n * z.count())?;
         let (model, values) = (self.inner, z.values());
         if z.batch.is_some() {
             py.detach(|| model.payload_jacobian(values, &mut out));
@@ -327,7 +327,7 @@ impl Model {
         )?;
         same_count(&z, &t, "tau", "zeta")?;
         let m = crate::arrays::required_payload(payload)?;
-        let mut out = vec![0.0; self.dof() * z.count()];
+        let mut out = zeros(self.dof() * z.count())?;
         let model = self.inner;
         let (zv, zdv, tv) = (z.values(), zd.values(), t.values());
         let result = if z.batch.is_some() {
@@ -362,7 +362,7 @@ impl Model {
                 same_count(&z, &zd, "zeta_dot", "zeta")?;
                 zd.values().to_vec()
             }
-            None => vec![0.0; z.values().len()],
+            None => zeros(z.values().len())?,
         };
         let m = crate::arrays::required_payload(payload)?;
         let (model, values, batch, count) = (self.inner, z.values(), z.batch, z.count());

@@ -5,7 +5,7 @@
 use crate::errors::{self, Origin, SimulationError};
 use crate::scenario_dict::toml_text;
 use flexarm::scenario::Scenario;
-use flexarm::sim::output::{to_json, write_outputs};
+use flexarm::sim::output::{to_json, unusable_out_dir, write_outputs};
 use flexarm_cli::reproduce::{reproduce as run_profiles, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;
@@ -38,11 +38,28 @@ fn path_arg(arg: &str, obj: &Bound<'_, PyAny>, allowed: &str) -> PyResult<PathBu
 }
 
 /// Threads for a run of many (None: every core).
-fn threads(jobs: Option<usize>) -> PyResult<usize> {
-    match jobs {
-        Some(0) => Err(PyValueError::new_err("jobs: must be >= 1, got 0")),
-        Some(j) => Ok(j),
-        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+fn threads(jobs: Option<&Bound<'_, PyAny>>) -> PyResult<usize> {
+    let Some(jobs) = jobs.filter(|j| !j.is_none()) else {
+        return Ok(std::thread::available_parallelism().map_or(1, |n| n.get()));
+    };
+    match jobs.extract::<i64>() {
+        Ok(j) if (1..=i64::from(u16::MAX)).contains(&j) => Ok(j as usize),
+        _ => Err(PyValueError::new_err(format!(
+            "jobs: must be a whole number of threads from 1 to {}, got {}",
+            u16::MAX,
+            jobs.repr().map_or_else(|_| "?".into(), |r| r.to_string())
+        ))),
+    }
+}
+
+/// Refuses an output directory that cannot be one, before anything runs (as the CLI does).
+fn usable_out(dir: &Path, allowed: &str) -> PyResult<()> {
+    match unusable_out_dir(dir) {
+        Some(why) => Err(PyValueError::new_err(format!(
+            "out {}: {why}; {allowed}",
+            dir.display()
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -56,6 +73,12 @@ pub fn simulate<'py>(
     out: Option<PathBuf>,
 ) -> PyResult<(Vec<String>, Bound<'py, PyAny>, String)> {
     let py = scenario.py();
+    if let Some(dir) = &out {
+        usable_out(
+            dir,
+            "give a directory for trajectory.csv and summary.json (created if missing)",
+        )?;
+    }
     let (sc, origin) = match scenario.cast::<PyDict>() {
         Ok(dict) => {
             let text = toml_text(dict, "scenario")?;
@@ -102,7 +125,7 @@ pub fn reproduce(
     out: PathBuf,
     profiles: Option<Vec<String>>,
     duration: Option<f64>,
-    jobs: Option<usize>,
+    jobs: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<String> {
     if !scenarios.is_dir() {
         return Err(PyValueError::new_err(format!(
@@ -112,12 +135,29 @@ pub fn reproduce(
         )));
     }
     let profiles = profiles.unwrap_or_else(|| PROFILES.iter().map(|p| p.to_string()).collect());
-    if let Some(p) = profiles.iter().find(|p| !PROFILES.contains(&p.as_str())) {
+    if profiles.is_empty() {
         return Err(PyValueError::new_err(format!(
-            "profiles: unknown profile {p:?}; allowed: {}",
+            "profiles: give at least one of {}",
             PROFILES.join(", ")
         )));
     }
+    for (i, p) in profiles.iter().enumerate() {
+        if !PROFILES.contains(&p.as_str()) {
+            return Err(PyValueError::new_err(format!(
+                "profiles: unknown profile {p:?}; allowed: {}",
+                PROFILES.join(", ")
+            )));
+        }
+        if profiles[..i].contains(p) {
+            return Err(PyValueError::new_err(format!(
+                "profiles: {p:?} is given twice; each profile runs once"
+            )));
+        }
+    }
+    usable_out(
+        &out,
+        "give a directory for the results (created if missing)",
+    )?;
     if let Some(d) = duration.filter(|d| !(d.is_finite() && *d > 0.0)) {
         return Err(PyValueError::new_err(format!(
             "duration: must be a time in s > 0, got {d}"
@@ -137,17 +177,22 @@ pub fn reproduce(
 /// Runs a campaign (a path to its file, or a dict with the file's tables, its relative paths
 /// taken from the working directory) into `out` as `flexarm sweep` does, resuming from its
 /// journal; returns (runs, runs from the journal, failed runs, figures written). Ctrl-C stops
-/// it between runs (KeyboardInterrupt), the finished ones kept for the next call.
+/// it between runs (KeyboardInterrupt) once the running ones have finished, the finished ones
+/// kept for the next call.
 #[pyfunction]
 #[pyo3(signature = (campaign, out, shard="0/1", jobs=None, keep_trajectories=false))]
 pub fn sweep(
     campaign: &Bound<'_, PyAny>,
     out: PathBuf,
     shard: &str,
-    jobs: Option<usize>,
+    jobs: Option<&Bound<'_, PyAny>>,
     keep_trajectories: bool,
 ) -> PyResult<(usize, usize, usize, Vec<String>)> {
     let py = campaign.py();
+    usable_out(
+        &out,
+        "give a directory for runs.csv, summary.json and plots/ (created if missing)",
+    )?;
     let stop = Arc::new(AtomicBool::new(false));
     let options = runner::Options {
         out,

@@ -2,6 +2,7 @@
 equal to their states one by one, the physics the matrices must satisfy, and the errors."""
 
 import json
+import zlib
 
 import numpy as np
 import pytest
@@ -44,7 +45,7 @@ def test_models_are_the_model_files(root):
 @pytest.mark.parametrize("name", MODELS)
 def test_bindings_equal_flexarm_eval_bit_for_bit(cli, name):
     model = flexarm.Model(name)
-    rng = np.random.default_rng(abs(hash(name)) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(name.encode()))
     zeta, zeta_dot = random_state(model, rng)
     payload = 2.75
     ev = evaluate(cli, model, zeta, zeta_dot, payload)
@@ -197,6 +198,7 @@ def test_shapes_and_dtypes_are_refused_with_the_argument_named():
         (lambda: model.coriolis_matrix(np.zeros((2, 9)), np.zeros(9)), "zeta_dot: give one per zeta", "2 vectors"),
         (lambda: model.forward_dynamics([0.0] * 9, [0.0] * 9, [1.0], 1.0), "tau: model shen2023 needs shape (2,)", "(tau1, tau2)"),
         (lambda: model.joint_space([0.0] * 9, None), "payload:", "None"),
+        (lambda: model.mass_matrix(np.array(["a"] * 9, dtype=object)), "zeta:", "got a ndarray that is not"),
     ]
     for call, start, detail in cases:
         with pytest.raises(ValueError) as e:
@@ -205,6 +207,14 @@ def test_shapes_and_dtypes_are_refused_with_the_argument_named():
         assert detail in str(e.value), str(e.value)
     with pytest.raises(ValueError, match="unknown model \"nope\"; allowed .*shen2023"):
         flexarm.Model("nope")
+
+
+def test_a_result_too_large_for_memory_is_a_memory_error():
+    model = flexarm.Model("shen2023")
+    huge = np.lib.stride_tricks.as_strided(np.zeros(9), shape=(40_000_000, 9), strides=(0, 8))
+    # The input is a broadcast view (no memory); the 233 GB result is refused, not attempted.
+    with pytest.raises((MemoryError, ValueError)):
+        model.mass_matrix_partials(huge)
 
 
 def test_a_model_pickles_by_name():
@@ -225,3 +235,8 @@ def test_inputs_need_not_be_float64_arrays():
     strided[:, 0] = z
     assert np.array_equal(model.mass_matrix(strided[:, 0], payload=6.0), as_float)
     assert np.array_equal(model.mass_matrix([0] * 9, payload=6), model.mass_matrix(np.zeros(9), payload=6.0))
+    misaligned = np.frombuffer(bytearray(8 * 9 + 1), np.float64, count=9, offset=1)
+    assert not misaligned.flags["ALIGNED"]
+    assert np.array_equal(model.mass_matrix(misaligned, payload=6.0), model.mass_matrix(np.zeros(9), payload=6.0))
+    as_objects = np.array(list(z), dtype=object)
+    assert np.array_equal(model.mass_matrix(as_objects, payload=6), as_float)

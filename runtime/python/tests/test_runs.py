@@ -94,15 +94,30 @@ def test_bad_scenarios_raise_the_commands_error_text(cli, root, tmp_path):
         ({**base, "plant": {"paylod": 1.0}}, "<scenario dict>: plant.paylod: unknown field"),
         ({**base, "model": "nope"}, "<scenario dict>: model: unknown model \"nope\""),
         ({**base, "duration": None}, "scenario.duration: a NoneType has no TOML form; leave the key out"),
-        ({**base, "plant": {"payload": object()}}, "scenario.plant.payload: a object has no TOML form"),
+        ({**base, "plant": {"payload": object()}}, "scenario.plant.payload: an object has no TOML form"),
         ({**base, 3: 1}, "scenario: the key 3 is not a str"),
+        ({**base, "": 1}, "scenario: an empty key"),
+        ({**base, "plant": {"payload": "\ud800"}}, "scenario.plant.payload: a str that is not valid Unicode"),
     ]
     for scenario, start in cases:
         with pytest.raises(ValueError) as e:
             flexarm.simulate(scenario)
         assert str(e.value).startswith(start), str(e.value)
+    looped = dict(base)
+    looped["plant"] = looped
+    with pytest.raises(ValueError, match=r"scenario(\.plant)+\.\w+: nested more than 32 deep"):
+        flexarm.simulate(looped)
+    deep = dict(base, events=[])
+    for _ in range(10_000):
+        deep["events"] = [deep["events"]]
+    with pytest.raises(ValueError, match="nested more than 32 deep"):
+        flexarm.simulate(deep)
     with pytest.raises(ValueError, match="scenario: give a scenario file's path or a dict"):
         flexarm.simulate(42)
+    a_file = tmp_path / "a-file"
+    a_file.write_text("")
+    with pytest.raises(ValueError, match=f"out {a_file}: exists and is not a directory; give a directory for trajectory.csv"):
+        flexarm.simulate(base, out=a_file)
     with pytest.raises(ValueError, match="cannot read"):
         flexarm.simulate(tmp_path / "missing.toml")
 
@@ -167,6 +182,16 @@ def test_reproduce_writes_what_the_command_writes(cli, root, tmp_path):
         flexarm.reproduce(profiles=["nope"])
     with pytest.raises(ValueError, match="duration: must be a time in s > 0, got -1"):
         flexarm.reproduce(duration=-1.0)
+    with pytest.raises(ValueError, match=r"profiles: a list of profile names, e.g. \['paper'\]"):
+        flexarm.reproduce(profiles="paper")
+    with pytest.raises(ValueError, match='profiles: "paper" is given twice'):
+        flexarm.reproduce(profiles=["paper", "paper"])
+    with pytest.raises(ValueError, match="profiles: give at least one of paper"):
+        flexarm.reproduce(profiles=[])
+    a_file = tmp_path / "a-file"
+    a_file.write_text("")
+    with pytest.raises(ValueError, match=f"out {a_file}/x: {a_file} is not a directory"):
+        flexarm.reproduce(a_file / "x", profiles=["paper"])
 
 
 def campaign_text(root: Path, duration: float = 0.3) -> str:
@@ -203,7 +228,8 @@ def test_sweep_writes_what_the_command_writes(cli, root, tmp_path):
     assert list(result.runs["index"]) == [0, 1, 2, 3]
     assert result.runs["index"].dtype == np.int64
     assert list(result.runs["variant"]) == ["W-ANN"] * 4
-    assert result.runs["plant.payload"].dtype == np.float64
+    assert result.runs["plant.payload"].dtype == np.float64, "whole numbers stay floats"
+    assert result.runs["seed"].dtype == np.uint64
     assert result.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
     again = flexarm.sweep(path, tmp_path / "py")
     assert again.resumed == 4
@@ -217,23 +243,31 @@ def test_an_interrupted_sweep_resumes_to_the_same_files(cli, root, tmp_path):
     import threading
 
     path = tmp_path / "campaign.toml"
-    # Runs long enough that the interrupt lands while some are still to start.
-    path.write_text(campaign_text(root, duration=1.0).replace("samples = 2", "samples = 6"))
+    # 40 runs of 1 s: the interrupt lands while most are still to start on any machine.
+    path.write_text(campaign_text(root, duration=1.0).replace("samples = 2", "samples = 20"))
     cli("sweep", path, "--out", tmp_path / "cli")
     journal = tmp_path / "py" / "journal.jsonl"
+    finished = threading.Event()
 
     def interrupt_after_two_runs():
-        while not journal.exists() or journal.read_text().count("\n") < 2:
-            threading.Event().wait(0.01)
-        _thread.interrupt_main()
+        while not finished.is_set():
+            if journal.exists() and journal.read_text().count("\n") >= 2:
+                _thread.interrupt_main()
+                return
+            finished.wait(0.005)
 
-    threading.Thread(target=interrupt_after_two_runs, daemon=True).start()
-    with pytest.raises(KeyboardInterrupt):
-        flexarm.sweep(path, tmp_path / "py", jobs=1)
+    watcher = threading.Thread(target=interrupt_after_two_runs, daemon=True)
+    watcher.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            flexarm.sweep(path, tmp_path / "py", jobs=1)
+    finally:
+        finished.set()
+        watcher.join()
     done = journal.read_text().count("\n")
-    assert 2 <= done < 12, f"stopped between runs: {done} of 12 in the journal"
+    assert 2 <= done < 40, f"stopped between runs: {done} of 40 in the journal"
     resumed = flexarm.sweep(path, tmp_path / "py")
-    assert resumed.resumed == done and resumed.count == 12
+    assert resumed.resumed == done and resumed.count == 40
     for name in ["campaign.json", "runs.csv", "summary.json"]:
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
 
@@ -247,5 +281,8 @@ def test_bad_campaigns_and_arguments_are_value_errors(root, tmp_path):
     path.write_text(campaign_text(root))
     with pytest.raises(ValueError, match=r'shard: "3/2": the shard index counts from 0'):
         flexarm.sweep(path, tmp_path / "out", shard="3/2")
-    with pytest.raises(ValueError, match="jobs: must be >= 1, got 0"):
-        flexarm.sweep(path, tmp_path / "out", jobs=0)
+    for jobs in [0, -1, 2.5, 70_000]:
+        with pytest.raises(ValueError, match=f"jobs: must be a whole number of threads from 1 to 65535, got {jobs}"):
+            flexarm.sweep(path, tmp_path / "out", jobs=jobs)
+    with pytest.raises(ValueError, match=f"out {path}: exists and is not a directory"):
+        flexarm.sweep(path, path)

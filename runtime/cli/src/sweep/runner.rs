@@ -101,7 +101,7 @@ pub fn sweep(campaign: &Campaign, options: &Options) -> Result<Finished, SweepEr
     };
     let fresh: Mutex<Vec<Row>> = Mutex::new(Vec::with_capacity(todo.len()));
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(options.jobs.max(1))
+        .num_threads(options.jobs.clamp(1, todo.len().max(1)))
         .build()
         .map_err(|e| SweepError::Refused(format!("--jobs: cannot start the threads: {e}")))?;
     pool.install(|| {
@@ -216,4 +216,45 @@ fn execute(campaign: &Campaign, index: usize, options: &Options) -> Row {
         }
     }
     Row { index, cells }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stopped_sweep_starts_no_run_and_the_same_sweep_resumes() {
+        let scenario =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/improved/w-ann-dm5.toml");
+        let text = format!(
+            "[set]\nduration = 0.2\n\n[[variants]]\nname = \"W-ANN\"\nscenario = \"{}\"\n\n\
+             [[axes]]\nfield = \"plant.payload\"\nvalues = [1.0, 2.0]\n",
+            scenario.display()
+        );
+        let campaign = Campaign::from_str(&text, "test.toml", Path::new("")).expect("campaign");
+        let out = tempfile::tempdir().expect("temp dir");
+        let stop = Arc::new(AtomicBool::new(true));
+        let options = Options {
+            out: out.path().to_path_buf(),
+            shard: Shard::ALL,
+            jobs: 2,
+            keep_trajectories: false,
+            progress: false,
+            stop: Some(Arc::clone(&stop)),
+        };
+        let stopped = sweep(&campaign, &options);
+        assert!(
+            matches!(stopped, Err(SweepError::Interrupted(_))),
+            "{stopped:?}"
+        );
+        let journal = std::fs::read_to_string(out.path().join(JOURNAL)).expect("journal");
+        assert_eq!(journal, "", "no run started");
+        assert!(!out.path().join("runs.csv").exists());
+        stop.store(false, Ordering::Relaxed);
+        let finished = sweep(&campaign, &options).expect("the same sweep resumes");
+        assert_eq!(
+            (finished.runs, finished.resumed, finished.failures),
+            (2, 0, 0)
+        );
+    }
 }

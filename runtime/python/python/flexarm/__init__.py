@@ -112,6 +112,8 @@ def reproduce(
     to the source tree's scenarios/; ``profiles`` to every profile; ``duration`` caps each run's
     simulated time; ``jobs`` threads (every core by default)."""
     scenarios = _source_directory("scenarios") if scenarios is None else os.fspath(scenarios)
+    if isinstance(profiles, str):
+        raise ValueError(f"profiles: a list of profile names, e.g. [{profiles!r}], got the str {profiles!r}")
     names = None if profiles is None else [str(p) for p in profiles]
     if out is None:
         with tempfile.TemporaryDirectory(prefix="flexarm-reproduce-") as tmp:
@@ -122,8 +124,9 @@ def reproduce(
 
 
 class Sweep:
-    """A campaign's results: ``runs`` (runs.csv by column: numbers as arrays, with NaN where a
-    cell is empty and inf where a metric never settled; text as string arrays), ``summary``
+    """A campaign's results: ``runs`` (runs.csv by column: ``index`` int64, ``seed`` uint64,
+    numbers float64 with NaN where a cell is empty and inf where a metric never settled, text
+    as string arrays), ``summary``
     (summary.json), ``figures``, ``failures`` and ``resumed`` (runs taken from the journal)."""
 
     def __init__(self, out: str, runs: int, resumed: int, failures: int, figures: List[str]):
@@ -141,15 +144,16 @@ class Sweep:
         return f"Sweep({self.out!r}: {self.count} runs, {self.failures} failed)"
 
 
-def _column(cells: List[str]) -> np.ndarray:
+#: runs.csv's whole-number columns; every other column is float64 when all its cells are
+#: numbers (or empty: NaN), else text.
+_INTEGER_COLUMNS = {"index": np.int64, "seed": np.uint64}
+
+
+def _column(name: str, cells: List[str]) -> np.ndarray:
+    if name in _INTEGER_COLUMNS:
+        return np.array([int(c) for c in cells], dtype=_INTEGER_COLUMNS[name])
     try:
-        ints = [int(c) for c in cells]
-        dtype = np.int64 if all(-(2**63) <= i < 2**63 for i in ints) else np.uint64
-        return np.array(ints, dtype=dtype)
-    except ValueError:
-        pass
-    try:
-        return np.array([float(c) if c != "" else np.nan for c in cells])
+        return np.array([float(c) if c != "" else np.nan for c in cells], dtype=np.float64)
     except ValueError:
         return np.array(cells, dtype=str)
 
@@ -158,7 +162,7 @@ def _read_runs(path: str) -> Dict[str, np.ndarray]:
     with open(path, newline="", encoding="utf-8") as f:
         rows = list(csv.reader(f))
     header, body = rows[0], rows[1:]
-    return {name: _column([r[j] for r in body]) for j, name in enumerate(header)}
+    return {name: _column(name, [r[j] for r in body]) for j, name in enumerate(header)}
 
 
 def sweep(
@@ -171,7 +175,8 @@ def sweep(
 ) -> Sweep:
     """Runs a campaign (the path of a campaign file, or a dict with its tables) into ``out``
     as ``flexarm sweep`` does: resumable from its journal, ``shard`` "I/N" for a part of it
-    (join the parts with ``flexarm sweep merge``), ``jobs`` threads."""
+    (join the parts with ``flexarm sweep merge``), ``jobs`` threads. Ctrl-C stops it once the
+    running runs have finished (KeyboardInterrupt); the same call then resumes."""
     if isinstance(campaign, Mapping) and not isinstance(campaign, dict):
         campaign = dict(campaign)
     out = os.fspath(out)
