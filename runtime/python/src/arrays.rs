@@ -1,5 +1,5 @@
 //! NumPy arguments in, NumPy arrays out: a state argument is one N-vector or a (K, N) batch of
-//! float64 (anything `numpy.require(x, float64, "CA")` makes one of: C order, aligned), checked for shape and finite
+//! float64 (anything `numpy.asarray(x, float64, "C")` makes one of; a float64 array in another order or misaligned is copied), checked for shape and finite
 //! values with errors naming the argument; results move into NumPy without a copy.
 
 use numpy::ndarray::{ArrayD, IxDyn};
@@ -92,19 +92,22 @@ pub fn vectors<'py>(obj: &Bound<'py, PyAny>, expected: Expected<'_>) -> PyResult
             )));
         }
     }
-    let array = match obj.cast::<PyArrayDyn<f64>>() {
-        Ok(a) if a.is_c_contiguous() && a.data().is_aligned() => a.clone(),
-        _ => numpy(py)?
-            .call_method1("require", (obj, "float64", "CA"))
-            .and_then(|a| Ok(a.cast_into::<PyArrayDyn<f64>>()?))
-            .map_err(|e| {
-                let kind = obj
-                    .get_type()
-                    .name()
-                    .map_or_else(|_| "?".to_string(), |n| n.to_string());
-                PyValueError::new_err(format!("{}, got a {kind} that is not: {e}", wanted()))
-            })?,
+    let converted = match obj.cast::<PyArrayDyn<f64>>() {
+        Ok(a) if a.is_c_contiguous() && a.data().is_aligned() => Ok(a.clone().into_any()),
+        // A float64 array in another order or misaligned (asarray would keep the latter).
+        Ok(_) => numpy(py)?.call_method1("require", (obj, "float64", "CA")),
+        // Anything else: a new array, which NumPy allocates aligned.
+        Err(_) => numpy(py)?.call_method1("asarray", (obj, "float64", "C")),
     };
+    let array = converted
+        .and_then(|a| Ok(a.cast_into::<PyArrayDyn<f64>>()?))
+        .map_err(|e| {
+            let kind = obj
+                .get_type()
+                .name()
+                .map_or_else(|_| "?".to_string(), |n| n.to_string());
+            PyValueError::new_err(format!("{}, got a {kind} that is not: {e}", wanted()))
+        })?;
     let batch = match *array.shape() {
         [m] if m == n => None,
         [k, m] if m == n => Some(k),

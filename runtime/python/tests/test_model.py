@@ -210,11 +210,17 @@ def test_shapes_and_dtypes_are_refused_with_the_argument_named():
 
 
 def test_a_result_too_large_for_memory_is_a_memory_error():
+    try:
+        with open("/proc/sys/vm/overcommit_memory") as f:
+            if f.read().strip() == "1":
+                pytest.skip("the kernel grants any allocation (overcommit_memory = 1)")
+    except OSError:
+        pass
     model = flexarm.Model("shen2023")
-    huge = np.lib.stride_tricks.as_strided(np.zeros(9), shape=(40_000_000, 9), strides=(0, 8))
-    # The input is a broadcast view (no memory); the 233 GB result is refused, not attempted.
-    with pytest.raises((MemoryError, ValueError)):
-        model.mass_matrix_partials(huge)
+    # 10 million zero states (untouched pages) whose ∂M/∂ζ at a payload would take 58 GB.
+    states = np.zeros((10_000_000, model.dof))
+    with pytest.raises(MemoryError, match=r"the result needs 7290000000 numbers \(58.320 GB\)"):
+        model.mass_matrix_partials(states, payload=1.0)
 
 
 def test_a_model_pickles_by_name():
