@@ -3,6 +3,7 @@
 
 use serde::de::DeserializeOwned;
 use std::fmt;
+use std::path::Path;
 
 /// An input file that cannot be used, with where and why.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -172,5 +173,18 @@ pub fn number(v: f64) -> String {
         format!("{v:e}")
     } else {
         plain
+    }
+}
+
+/// Why `dir`, named on a command line, cannot be an output directory (created if missing)
+/// without even trying: it, or the nearest of its ancestors that exists, is not a directory.
+pub fn unusable_out_dir(dir: &Path) -> Option<String> {
+    let existing = dir.ancestors().find(|a| a.exists())?;
+    if existing.is_dir() {
+        None
+    } else if existing == dir {
+        Some("exists and is not a directory".into())
+    } else {
+        Some(format!("{} is not a directory", existing.display()))
     }
 }

@@ -1,6 +1,7 @@
 //! `regenerate`: model files → generated crates, or a check that the checked-in ones are fresh.
 
-use std::path::{Path, PathBuf};
+use flexarm_input::unusable_out_dir;
+use std::path::PathBuf;
 use std::process::ExitCode;
 use xtask::{printable, workspace_root};
 
@@ -48,19 +49,6 @@ impl Options {
             (None, Some(_)) => return Err("--out needs --model PATH as well".into()),
         };
         Ok(Options { check, single })
-    }
-}
-
-/// Why `dir` cannot hold a generated crate without even trying: it, or the nearest of its
-/// ancestors that exists, is not a directory.
-fn unusable_out_dir(dir: &Path) -> Option<String> {
-    let existing = dir.ancestors().find(|a| a.exists())?;
-    if existing.is_dir() {
-        None
-    } else if existing == dir {
-        Some("exists and is not a directory".into())
-    } else {
-        Some(format!("{} is not a directory", existing.display()))
     }
 }
 

@@ -6,10 +6,11 @@
 use clap::error::ErrorKind;
 use clap::{CommandFactory, Parser, Subcommand};
 use flexarm::catalog::AnyModel;
+use flexarm::input::unusable_out_dir;
 use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
-use flexarm::sim::output::{unusable_out_dir, write_outputs};
+use flexarm::sim::output::write_outputs;
 use flexarm_cli::reproduce::{self, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;

@@ -4,8 +4,9 @@
 
 use crate::errors::{self, Origin, SimulationError};
 use crate::scenario_dict::toml_text;
+use flexarm::input::unusable_out_dir;
 use flexarm::scenario::Scenario;
-use flexarm::sim::output::{to_json, unusable_out_dir, write_outputs};
+use flexarm::sim::output::{to_json, write_outputs};
 use flexarm_cli::reproduce::{reproduce as run_profiles, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;

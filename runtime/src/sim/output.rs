@@ -396,19 +396,6 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), SimError> {
     std::fs::rename(&tmp, path).map_err(|e| io(path, e))
 }
 
-/// Why `dir` cannot be an output directory (created if missing): it, or the nearest existing
-/// ancestor, is not a directory. None when it can.
-pub fn unusable_out_dir(dir: &Path) -> Option<String> {
-    let existing = dir.ancestors().find(|a| a.exists())?;
-    if existing.is_dir() {
-        None
-    } else if existing == dir {
-        Some("exists and is not a directory".into())
-    } else {
-        Some(format!("{} is not a directory", existing.display()))
-    }
-}
-
 /// Writes `trajectory.csv` and `summary.json` into `dir` (created if missing), atomically.
 pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
     std::fs::create_dir_all(dir).map_err(|source| SimError::Output {
