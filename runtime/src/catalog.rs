@@ -20,6 +20,9 @@ pub trait AnyModel: Designer + BatchDynamics + Sync {
     fn shape(&self) -> Shape;
     /// The diagonal of K in ζ order (zero on rigid coordinates).
     fn stiffness(&self) -> &'static [f64];
+    /// Modal coordinate `mode`'s shape φ at `x` m from its link's root (the exact
+    /// eigenfunction; its link is [`Shape::modes_per_link`]'s).
+    fn mode_shape(&self, mode: usize, x: f64) -> f64;
     /// M0, Cm, H0, CH, K, the payload point r_p and its Jacobian J_p at (ζ, ζ̇), and M, H at
     /// `payload` when given.
     fn evaluate(
@@ -233,6 +236,9 @@ macro_rules! generated_model {
             }
             fn stiffness(&self) -> &'static [f64] {
                 &$krate::STIFFNESS
+            }
+            fn mode_shape(&self, mode: usize, x: f64) -> f64 {
+                $krate::mode_shape(mode, x)
             }
             fn evaluate(
                 &self,

@@ -79,6 +79,36 @@ impl Model {
     }
 }
 
+/// The link (0-based) of modal coordinate `mode` (< the model's modes).
+fn mode_link(modes_per_link: &[usize], mode: usize) -> usize {
+    let mut first = 0;
+    for (link, &m) in modes_per_link.iter().enumerate() {
+        if mode < first + m {
+            return link;
+        }
+        first += m;
+    }
+    unreachable!("mode {mode} is below the model's modes")
+}
+
+/// Positions along a link (m) as float64 values in C order with their shape, each finite and
+/// within [0, `length`].
+fn positions(x: &Bound<'_, PyAny>, length: f64, link: usize) -> PyResult<(Vec<usize>, Vec<f64>)> {
+    let wanted =
+        || format!("x: positions along link {link} in m, within [0, {length}] (its length)");
+    let array = crate::arrays::numpy(x.py())?
+        .call_method1("asarray", (x, "float64", "C"))
+        .and_then(|a| Ok(a.cast_into::<numpy::PyArrayDyn<f64>>()?))
+        .map_err(|e| PyValueError::new_err(format!("{}: {e}", wanted())))?;
+    let dims = numpy::PyUntypedArrayMethods::shape(&array).to_vec();
+    let values: Vec<f64> = numpy::PyArrayMethods::to_vec(&array)
+        .map_err(|e| PyValueError::new_err(format!("{}: {e}", wanted())))?;
+    if let Some(&bad) = values.iter().find(|v| !(0.0..=length).contains(*v)) {
+        return Err(PyValueError::new_err(format!("{}, got {bad}", wanted())));
+    }
+    Ok((dims, values))
+}
+
 /// Runs `f` on the outputs: M at the payload when one is given, else the tuple (zero part,
 /// payload regressor). A batch runs with the interpreter released.
 fn parts<'py>(
@@ -340,6 +370,85 @@ impl Model {
             None => PyValueError::new_err(format!("zeta: {}", e.source)),
         })?;
         Ok(array(py, z.batch, &[self.dof()], out))
+    }
+
+    /// Modal coordinate `mode`'s (0-based, in ζ's modal order) shape φ at positions `x` (m
+    /// from its link's root, any array shape, each within [0, l]): the exact eigenfunction the
+    /// dynamics were derived with, shaped like `x`.
+    fn mode_shape<'py>(&self, mode: usize, x: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        let shape = self.inner.shape();
+        if mode >= shape.modes {
+            return Err(PyValueError::new_err(format!(
+                "mode: model {} has {} modal coordinates (0 to {}), got {mode}",
+                self.inner.name(),
+                shape.modes,
+                shape.modes.saturating_sub(1)
+            )));
+        }
+        let link = mode_link(shape.modes_per_link, mode);
+        let (dims, xs) = positions(x, shape.link_lengths[link], link)?;
+        let phi = xs.iter().map(|&x| self.inner.mode_shape(mode, x)).collect();
+        Ok(array(x.py(), None, &dims, phi))
+    }
+
+    /// The deflection w (m) of flexible link `link` (0-based) at positions `x` (m from its
+    /// root, any array shape, each within [0, l]) for the modal coordinates of ζ:
+    /// w = Σⱼ φⱼ(x) qⱼ over the link's modes. Shaped like `x`, or (K, …) for a batch.
+    fn deflection<'py>(
+        &self,
+        zeta: &Bound<'py, PyAny>,
+        link: usize,
+        x: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let shape = self.inner.shape();
+        let flexible: Vec<String> = (0..shape.link_lengths.len())
+            .filter(|&l| shape.modes_per_link[l] > 0)
+            .map(|l| l.to_string())
+            .collect();
+        let allowed = format!("its flexible links: {}", flexible.join(", "));
+        if link >= shape.link_lengths.len() {
+            return Err(PyValueError::new_err(format!(
+                "link: model {} has links 0 to {}, got {link}; {allowed}",
+                self.inner.name(),
+                shape.link_lengths.len() - 1
+            )));
+        }
+        let modes = shape.modes_per_link[link];
+        if modes == 0 {
+            return Err(PyValueError::new_err(format!(
+                "link: link {link} of model {} is rigid (no modes); {allowed}",
+                self.inner.name()
+            )));
+        }
+        let (dims, xs) = positions(x, shape.link_lengths[link], link)?;
+        let z = self.states("zeta", zeta)?;
+        let first_mode: usize = shape.modes_per_link[..link].iter().sum();
+        let model = self.inner;
+        // φⱼ(xᵢ) at row i, as `LinkDeflection` tabulates it (the same sums, the same order).
+        let phi: Vec<f64> = xs
+            .iter()
+            .flat_map(|&x| (0..modes).map(move |j| model.mode_shape(first_mode + j, x)))
+            .collect();
+        let (n, points, q0) = (shape.dof, xs.len(), shape.base + shape.joints + first_mode);
+        let mut out = zeros(points * z.count())?;
+        let values = z.values();
+        let fill = |out: &mut [f64]| {
+            for (state, w) in values
+                .chunks_exact(n)
+                .zip(out.chunks_exact_mut(points.max(1)))
+            {
+                let q = &state[q0..q0 + modes];
+                for (wi, row) in w.iter_mut().zip(phi.chunks_exact(modes)) {
+                    *wi = row.iter().zip(q).map(|(p, q)| p * q).sum();
+                }
+            }
+        };
+        if z.batch.is_some() {
+            zeta.py().detach(|| fill(&mut out));
+        } else {
+            fill(&mut out);
+        }
+        Ok(array(zeta.py(), z.batch, &dims, out))
     }
 
     /// The joint-space model at payload mass `payload` (docs/model.md §3): a dict of M* and H*

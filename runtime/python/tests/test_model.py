@@ -181,6 +181,76 @@ def test_joint_space_is_the_base_eliminated_model(name):
     assert np.array_equal(js["b_f"][nf:], js["n_fr"])
 
 
+@pytest.mark.parametrize("name", MODELS)
+def test_deflection_is_what_flexarm_eval_reports(cli, name):
+    """eval's peak is the best of 65 stations, refined by a parabola through its neighbours."""
+    model = flexarm.Model(name)
+    zeta, zeta_dot = random_state(model, np.random.default_rng(zlib.crc32(name.encode()) + 1))
+    ev = evaluate(cli, model, zeta, zeta_dot, 1.0)
+    flexible = [link for link, modes in enumerate(model.modes_per_link) if modes > 0]
+    assert [p["link"] for p in ev["link_deflection"]] == flexible
+    for peak in ev["link_deflection"]:
+        link, length = peak["link"], model.link_lengths[peak["link"]]
+        dx = length / 64
+        stations = np.arange(65) * dx
+        w = model.deflection(zeta, link, stations)
+        best = int(np.argmax(np.abs(w)))
+        assert abs(peak["deflection"]) >= abs(w[best])
+        assert abs(peak["deflection"]) - abs(w[best]) <= 1e-3 * abs(peak["deflection"])
+        assert abs(peak["x"] - stations[best]) <= dx / 2
+        assert np.isclose(model.deflection(zeta, link, peak["x"]), peak["deflection"], rtol=1e-4)
+        assert peak["ratio"] == abs(peak["deflection"]) / length
+        batch = model.deflection(np.stack([zeta, 2 * zeta]), link, stations)
+        assert batch.shape == (2, 65) and np.array_equal(batch[0], w)
+
+
+def test_mode_shapes_meet_their_boundary_conditions_and_are_orthogonal(root):
+    """Each mode at its link's ends, and ∫φᵢφⱼ dx = l·δᵢⱼ by Gauss–Legendre quadrature here."""
+    tomllib = pytest.importorskip("tomllib", reason="tomllib needs Python 3.11")
+    nodes, weights = np.polynomial.legendre.leggauss(48)
+    checked = set()
+    for name in MODELS:
+        model = flexarm.Model(name)
+        links = tomllib.loads((root / "models" / f"{name}.toml").read_text())["links"]
+        first = 0
+        for link, modes in enumerate(model.modes_per_link):
+            length, boundary = model.link_lengths[link], links[link]["boundary"]
+            if modes == 0:
+                continue
+            x = 0.5 * length * (nodes + 1)
+            phi = np.array([model.mode_shape(first + j, x) for j in range(modes)])
+            gram = (phi * weights) @ phi.T * (0.5 * length)
+            assert np.allclose(gram, length * np.eye(modes), atol=1e-10 * length), (name, link)
+            h = 1e-4 * length
+            for j in range(first, first + modes):
+                at = lambda p: float(model.mode_shape(j, p))
+                assert at(0.0) == pytest.approx(0.0, abs=1e-12), (name, j)
+                second = lambda p, s: (at(p) - 2 * at(p + s) + at(p + 2 * s)) / h**2
+                grid = np.linspace(0.0, length, 201)
+                on_grid = model.mode_shape(j, grid)
+                steepest = np.abs(np.diff(on_grid)).max() / (grid[1] - grid[0])
+                bending = np.abs(np.diff(on_grid, 2)).max() / (grid[1] - grid[0]) ** 2
+                if boundary == "clamped-free":
+                    assert abs(at(h) - at(0.0)) / h < 1e-2 * steepest, "zero slope at the clamp"
+                    assert abs(second(length, -h)) < 1e-2 * bending, "no moment at the tip"
+                elif boundary == "pinned-pinned":
+                    assert at(length) == pytest.approx(0.0, abs=1e-12)
+                    assert abs(second(0.0, h)) < 1e-2 * bending, "no moment at the pins"
+                    assert abs(second(length, -h)) < 1e-2 * bending, "no moment at the pins"
+                checked.add(boundary)
+            first += modes
+    assert checked == {"clamped-free", "pinned-pinned"}
+    with pytest.raises(ValueError, match=r"x: positions along link 1 in m, within \[0, 1.2\] \(its length\), got 2"):
+        flexarm.Model("chain3").deflection(np.zeros(12), 1, [2.0])
+    with pytest.raises(ValueError, match="link: model chain3 has links 0 to 2, got 3; its flexible links: 0, 1, 2"):
+        flexarm.Model("chain3").deflection(np.zeros(12), 3, [0.0])
+    with pytest.raises(ValueError, match="link: link 0 of model chain4 is rigid"):
+        flexarm.Model("chain4").deflection(np.zeros(flexarm.Model("chain4").dof), 0, [0.0])
+    with pytest.raises(ValueError, match=r"mode: model chain3 has 6 modal coordinates \(0 to 5\), got 6"):
+        flexarm.Model("chain3").mode_shape(6, 0.0)
+    assert flexarm.Model("chain3").mode_shape(0, np.zeros((2, 3))).shape == (2, 3)
+
+
 def test_shapes_and_dtypes_are_refused_with_the_argument_named():
     model = flexarm.Model("shen2023")
     cases = [
