@@ -155,19 +155,13 @@ impl Model {
 
     /// Reads and validates a model file, naming it `file` in errors.
     pub fn read(path: &Path, file: &str) -> Result<Model, ModelError> {
-        let file = file.to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| ModelError {
-            file: file.clone(),
-            line: None,
-            field: "<file>".into(),
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = flexarm_input::read(path, file)?;
         // A stem that is not UTF-8 becomes lossy text, which the name check then rejects.
         let name = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_default();
-        Model::from_str(&text, &file, &name, path)
+        Model::from_str(&text, file, &name, path)
     }
 
     /// Parses and validates model text; `file` names it in errors.

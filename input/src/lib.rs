@@ -176,6 +176,17 @@ pub fn number(v: f64) -> String {
     }
 }
 
+/// The text of the input file at `path`, named `file` in the error when it cannot be read
+/// (field `<file>`, no line).
+pub fn read(path: &Path, file: &str) -> Result<String, InputError> {
+    std::fs::read_to_string(path).map_err(|e| InputError {
+        file: file.to_string(),
+        line: None,
+        field: "<file>".into(),
+        message: format!("cannot read: {e}"),
+    })
+}
+
 /// Why `dir`, named on a command line, cannot be an output directory (created if missing)
 /// without even trying: it, or the nearest of its ancestors that exists, is not a directory.
 pub fn unusable_out_dir(dir: &Path) -> Option<String> {

@@ -84,12 +84,7 @@ impl Scenario {
     /// Reads and validates a scenario file.
     pub fn from_file(path: &Path) -> Result<Scenario, InputError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| InputError {
-            file: file.clone(),
-            line: None,
-            field: "<file>".into(),
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = crate::input::read(path, &file)?;
         Scenario::from_str(&text, &file)
     }
 

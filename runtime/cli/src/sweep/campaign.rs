@@ -157,12 +157,7 @@ impl Campaign {
     /// Reads and checks a campaign file; scenario paths are relative to its directory.
     pub fn from_file(path: &Path) -> Result<Campaign, InputError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| InputError {
-            file: file.clone(),
-            line: None,
-            field: "<file>".into(),
-            message: format!("cannot read: {e}"),
-        })?;
+        let text = flexarm::input::read(path, &file)?;
         let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Campaign::from_str(&text, &file, &dir)
     }
