@@ -76,10 +76,6 @@ pub struct BatchError {
 /// state, every matrix flat row-major (NV = NR + NF coordinates: NR joints, NF modes).
 #[derive(Clone, Debug, PartialEq)]
 pub struct JointSpaceValues {
-    /// NR, the joints.
-    pub joints: usize,
-    /// NF, the modal coordinates.
-    pub modes: usize,
     /// M*(ν), NV × NV (the paper's eq. 2).
     pub m_star: Vec<f64>,
     /// H*(ν, ν̇), NV × NV, the Christoffel matrix of M*.
@@ -331,8 +327,6 @@ pub fn joint_space<
         })
     };
     Ok(JointSpaceValues {
-        joints: NR,
-        modes: NF,
         m_star: row_major(&m_star),
         h_star: row_major(&h_star),
         singular_perturbation,
