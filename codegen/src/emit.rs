@@ -301,6 +301,11 @@ edition = \"2021\"\n\
 license = \"MIT\"\n\
 publish = false\n\
 \n\
+# Generated code has no tests of its own (tests/ checks it): no test harness or doctest build.\n\
+[lib]\n\
+test = false\n\
+doctest = false\n\
+\n\
 [features]\n\
 default = [\"std\"]\n\
 # sin/cos of f64 need std; without it the crate is no_std and the caller fills `Trig`.\n\

@@ -211,6 +211,11 @@ license.workspace = true\n\
 rust-version.workspace = true\n\
 publish = false\n\
 \n\
+# No tests of its own (tests/ checks every registered model): no test harness or doctest build.\n\
+[lib]\n\
+test = false\n\
+doctest = false\n\
+\n\
 [dependencies]\n\
 flexarm = {{ path = \"..\" }}\n"
     );

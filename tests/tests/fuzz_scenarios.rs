@@ -11,6 +11,8 @@
 //! Keys, table headers and strings come from the shipped scenarios themselves, plus near
 //! misses.
 
+use flexarm::catalog::AnyModel;
+use flexarm::control::design::{Design, DesignError, DesignRequest, Designer};
 use flexarm::input::InputError;
 use flexarm::scenario::Scenario;
 use flexarm_tests::toml_mutation::{
@@ -18,7 +20,9 @@ use flexarm_tests::toml_mutation::{
 };
 use flexarm_tests::workspace_root;
 use proptest::test_runner::TestCaseError;
+use std::collections::HashMap;
 use std::path::PathBuf;
+use std::sync::{Mutex, OnceLock};
 
 /// The file name errors must begin with.
 const FILE: &str = "fuzz/scenario.toml";
@@ -119,12 +123,36 @@ fn vocabulary() -> Vocabulary {
     )
 }
 
+/// A registered model's from-model design, each (model, request) designed once: most edits
+/// leave the path, payload, duration and rate alone, and the design (modal analyses and CARE
+/// solves along the path) is a function of the model and the request, whose `Debug` text
+/// prints every f64 exactly. Failures are not kept: they are designed again.
+struct MemoisedDesigner(&'static dyn AnyModel);
+
+impl Designer for MemoisedDesigner {
+    fn design(&self, request: &DesignRequest) -> Result<Design, DesignError> {
+        static DESIGNS: OnceLock<Mutex<HashMap<String, Design>>> = OnceLock::new();
+        let designs = DESIGNS.get_or_init(Default::default);
+        let key = format!("{} {request:?}", self.0.name());
+        if let Some(design) = designs.lock().expect("designs").get(&key) {
+            return Ok(design.clone());
+        }
+        let design = self.0.design(request)?;
+        designs.lock().expect("designs").insert(key, design.clone());
+        Ok(design)
+    }
+}
+
 /// Parses and, when that succeeds, checks the scenario against its model and builds the
 /// controller settings, as `flexarm simulate` does before running.
 fn load(text: &str) -> Result<(), InputError> {
     let sc = Scenario::from_str(text, FILE)?;
     if let Some(model) = flexarm_registry::find(&sc.model) {
-        sc.run_config(&model.shape(), model.coordinates(), model)?;
+        sc.run_config(
+            &model.shape(),
+            model.coordinates(),
+            &MemoisedDesigner(model),
+        )?;
     }
     Ok(())
 }

@@ -214,3 +214,168 @@ fn the_python_bindings_stay_in_their_crate() {
         "maturin builds with the python feature"
     );
 }
+
+/// Every workspace member's directory and parsed manifest (`models/*` expanded).
+fn members() -> Vec<(PathBuf, toml::Table)> {
+    let root = workspace_root();
+    let manifest: toml::Table = std::fs::read_to_string(root.join("Cargo.toml"))
+        .expect("Cargo.toml")
+        .parse()
+        .expect("TOML");
+    let mut dirs = Vec::new();
+    for m in manifest["workspace"]["members"]
+        .as_array()
+        .expect("members")
+    {
+        let m = m.as_str().expect("a path");
+        match m.strip_suffix("/*") {
+            Some(parent) => {
+                for e in std::fs::read_dir(root.join(parent)).expect("dir").flatten() {
+                    if e.path().join("Cargo.toml").is_file() {
+                        dirs.push(e.path());
+                    }
+                }
+            }
+            None => dirs.push(root.join(m)),
+        }
+    }
+    dirs.sort();
+    dirs.into_iter()
+        .map(|d| {
+            let text = std::fs::read_to_string(d.join("Cargo.toml")).expect("Cargo.toml");
+            (d, text.parse().expect("TOML"))
+        })
+        .collect()
+}
+
+/// `key = false` in `table`.
+fn off(table: Option<&toml::Value>, key: &str) -> bool {
+    table
+        .and_then(|t| t.get(key))
+        .and_then(toml::Value::as_bool)
+        == Some(false)
+}
+
+/// Whether `text`'s doc comments open a code block that rustdoc would run (its fence has no
+/// language, or `rust` or a rustdoc attribute; `text` and other languages are not run).
+fn has_doc_example(text: &str) -> bool {
+    let mut open = false;
+    for line in text.lines() {
+        let doc = line.trim_start();
+        let Some(fence) = doc
+            .strip_prefix("///")
+            .or_else(|| doc.strip_prefix("//!"))
+            .map(str::trim)
+            .and_then(|d| d.strip_prefix("```"))
+        else {
+            continue;
+        };
+        if open {
+            open = false;
+            continue;
+        }
+        open = true;
+        let runs = fence.is_empty()
+            || fence.split(',').map(str::trim).any(|w| {
+                matches!(
+                    w,
+                    "rust"
+                        | "no_run"
+                        | "should_panic"
+                        | "compile_fail"
+                        | "edition2021"
+                        | "edition2024"
+                )
+            });
+        if runs {
+            return true;
+        }
+    }
+    false
+}
+
+/// A target that cargo does not test (`test = false`, `doctest = false`, `autotests = false`)
+/// has nothing that would have run: no `#[test]` or `#[cfg(test)]`, no runnable doc example,
+/// and every file of `tests/` is a module of a declared test binary. A test written there
+/// would otherwise pass by never running.
+#[test]
+fn targets_cargo_does_not_test_have_no_tests() {
+    let members = members();
+    assert!(members.len() > 10, "{} members", members.len());
+    for (dir, manifest) in &members {
+        let name = dir.display();
+        let bins: Vec<&toml::Value> = manifest
+            .get("bin")
+            .and_then(toml::Value::as_array)
+            .map(|b| b.iter().collect())
+            .unwrap_or_default();
+        let bin_paths: Vec<PathBuf> = bins
+            .iter()
+            .filter_map(|b| b.get("path").and_then(toml::Value::as_str))
+            .map(|p| dir.join(p))
+            .collect();
+        let mut lib_sources = Vec::new();
+        sources(&dir.join("src"), &mut lib_sources);
+        lib_sources.retain(|f| !bin_paths.contains(f) && !f.ends_with("src/main.rs"));
+        let lib = manifest.get("lib");
+        for f in &lib_sources {
+            let text = std::fs::read_to_string(f).expect("source");
+            if off(lib, "test") {
+                assert!(
+                    !text.contains("#[test]") && !text.contains("#[cfg(test)]"),
+                    "{} has tests, but {name}'s [lib] has test = false",
+                    f.display()
+                );
+            }
+            if off(lib, "doctest") {
+                assert!(
+                    !has_doc_example(&text),
+                    "{} has a doc example, but {name}'s [lib] has doctest = false",
+                    f.display()
+                );
+            }
+        }
+        for (bin, path) in bins.iter().zip(&bin_paths) {
+            if off(Some(bin), "test") {
+                let text = std::fs::read_to_string(path).expect("bin source");
+                assert!(
+                    !text.contains("#[test]") && !text.contains("#[cfg(test)]"),
+                    "{} has tests, but its [[bin]] has test = false",
+                    path.display()
+                );
+            }
+        }
+        if off(manifest.get("package"), "autotests") {
+            let mains: Vec<String> = manifest
+                .get("test")
+                .and_then(toml::Value::as_array)
+                .expect("autotests = false declares its [[test]] binaries")
+                .iter()
+                .map(|t| {
+                    let path = t["path"].as_str().expect("[[test]] path");
+                    std::fs::read_to_string(dir.join(path)).expect("test main")
+                })
+                .collect();
+            for e in std::fs::read_dir(dir.join("tests"))
+                .expect("tests/")
+                .flatten()
+            {
+                let path = e.path();
+                let Some(stem) = path
+                    .extension()
+                    .is_some_and(|x| x == "rs")
+                    .then(|| path.file_stem().and_then(|s| s.to_str()))
+                    .flatten()
+                else {
+                    continue;
+                };
+                let declared = format!("mod {stem};");
+                assert!(
+                    stem == "main" || mains.iter().any(|m| m.contains(&declared)),
+                    "{} is in no test binary of {name} (autotests = false): add `{declared}`",
+                    path.display()
+                );
+            }
+        }
+    }
+}

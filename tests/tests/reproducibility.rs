@@ -1,6 +1,7 @@
 //! `flexarm reproduce` gives byte-identical trajectories, summaries and figures whatever the
 //! number of worker threads (runs are independent and written by name, not by finishing order).
 
+use flexarm::scenario::Scenario;
 use flexarm_cli::reproduce::reproduce;
 use flexarm_tests::workspace_root;
 use std::path::Path;
@@ -60,16 +61,31 @@ fn results_do_not_depend_on_the_thread_count() {
     }
 }
 
-/// The capture profile at full length (both payload events inside the runs): byte-identical
-/// on one and two threads, and on a rerun.
+/// The capture profile's runs, cut 0.25 s after their last payload event (both events and
+/// what follows each are in the files; `capture_profile` holds the full-length figures).
+fn just_after_the_last_event(scenarios: &Path) -> f64 {
+    let mut last = 0.0f64;
+    for e in std::fs::read_dir(scenarios.join("capture")).expect("scenarios/capture") {
+        let sc = Scenario::from_file(&e.expect("entry").path()).unwrap_or_else(|e| panic!("{e}"));
+        for event in &sc.run.events {
+            last = last.max(event.sample as f64 / sc.run.control_rate);
+        }
+    }
+    assert!(last > 0.0, "the capture profile has payload events");
+    last + 0.25
+}
+
+/// The capture profile through both payload events: byte-identical on one and two threads,
+/// and on a rerun.
 #[test]
 fn capture_profile_results_repeat_exactly() {
     let dir = tempfile::tempdir().expect("temp dir");
     let scenarios = workspace_root().join("scenarios");
+    let duration = just_after_the_last_event(&scenarios);
     let mut outputs = Vec::new();
     for (i, threads) in [1, 2, 2].into_iter().enumerate() {
         let out = dir.path().join(format!("run{i}"));
-        reproduce(&scenarios, &["capture"], &out, threads, None)
+        reproduce(&scenarios, &["capture"], &out, threads, Some(duration))
             .unwrap_or_else(|e| panic!("{threads} threads: {e}"));
         outputs.push(files(&out));
     }

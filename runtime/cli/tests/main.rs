@@ -1,0 +1,9 @@
+//! The `flexarm` command's tests, one module per command and the bad-input table, in one test
+//! binary (each links the CLI library and every registered model once). One module alone:
+//! `cargo test -p flexarm-cli --test cli -- bad_input::`.
+
+mod bad_input;
+mod eval_cli;
+mod reproduce_cli;
+mod simulate_cli;
+mod sweep_cli;
