@@ -1,7 +1,7 @@
 //! The physics, closed-loop, profile, guard, layout and fuzz tests of flexarm, one module per
 //! family, in one test binary: the families share the runtime, the CLI library and every
 //! registered model, which one binary compiles and links once. A family alone:
-//! `cargo test -p flexarm-tests --test all -- plant::`.
+//! `cargo test --workspace -- plant::`.
 
 mod beam_frequencies;
 mod capture_profile;

@@ -1,6 +1,6 @@
 //! The `flexarm` command's tests, one module per command and the bad-input table, in one test
 //! binary (each links the CLI library and every registered model once). One module alone:
-//! `cargo test -p flexarm-cli --test cli -- bad_input::`.
+//! `cargo test --workspace -- bad_input::`.
 
 mod bad_input;
 mod eval_cli;
