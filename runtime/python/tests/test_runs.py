@@ -243,15 +243,18 @@ def test_an_interrupted_sweep_resumes_to_the_same_files(cli, root, tmp_path):
     import threading
 
     path = tmp_path / "campaign.toml"
-    # 40 runs of 1 s: the interrupt lands while most are still to start on any machine.
-    path.write_text(campaign_text(root, duration=1.0).replace("samples = 2", "samples = 20"))
+    # 120 runs of 1 s on one thread: the interrupt, seen within 50 ms of the second journal line,
+    # lands while most are still to start on any machine (a run would have to take under 0.5 ms).
+    runs = 120
+    path.write_text(campaign_text(root, duration=1.0).replace("samples = 2", f"samples = {runs // 2}"))
     cli("sweep", path, "--out", tmp_path / "cli")
     journal = tmp_path / "py" / "journal.jsonl"
     finished = threading.Event()
 
     def interrupt_after_two_runs():
         while not finished.is_set():
-            if journal.exists() and journal.read_text().count("\n") >= 2:
+            # Bytes: a line being written may end inside a UTF-8 character.
+            if journal.exists() and journal.read_bytes().count(b"\n") >= 2:
                 _thread.interrupt_main()
                 return
             finished.wait(0.005)
@@ -265,9 +268,9 @@ def test_an_interrupted_sweep_resumes_to_the_same_files(cli, root, tmp_path):
         finished.set()
         watcher.join()
     done = journal.read_text().count("\n")
-    assert 2 <= done < 40, f"stopped between runs: {done} of 40 in the journal"
+    assert 2 <= done < runs, f"stopped between runs: {done} of {runs} in the journal"
     resumed = flexarm.sweep(path, tmp_path / "py")
-    assert resumed.resumed == done and resumed.count == 40
+    assert resumed.resumed == done and resumed.count == runs
     for name in ["campaign.json", "runs.csv", "summary.json"]:
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
 
