@@ -8,8 +8,8 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 impl RunMetrics {
-    /// RMS after 2 s of the last flexible link's first mode (the paper's link 2), 0 for an
-    /// all-rigid arm.
+    /// RMS after 2 s of the outermost flexible link's first mode (the paper's link 2), 0 for
+    /// an all-rigid arm.
     fn tip_mode(&self) -> f64 {
         self.rms_mode1_after_2s.last().copied().unwrap_or(0.0)
     }
@@ -218,7 +218,7 @@ pub fn report(
         }
         r.push('\n');
     }
-    r.push_str("\n## Runs\n\nPeak |w|/l: the largest transverse deflection along each flexible link over the run against its length (valid: ≤ 0.1 on every link); payload error: RMS distance of the payload from where the undeflected arm on the reference would hold it; residual: RMS of link 2's peak deflection of the modes minus their quasi-static part (eq. 8); torque rate: RMS of Δτ/Δt over the control samples.\n\n| profile | run | mass settle | track settle j1, j2 | RMS e j1, j2 (rad) | max abs e, last 2 s | link-2 mode-1 RMS after 2 s (m) | RMS τ (N·m) | peak abs w / l, links | valid | payload error RMS (m) | residual RMS, link 2 (m) | torque rate RMS (N·m/s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    r.push_str("\n## Runs\n\nLists run over the model's joints (1, 2, …) or its flexible links (1, 2, … counting only those), in order. Peak |w|/l: the largest transverse deflection along each flexible link over the run against its length (valid: ≤ 0.1 on every link); outer mode 1: the outermost flexible link's first mode; payload error: RMS distance of the payload from where the undeflected arm on the reference would hold it; residual: RMS of the outermost flexible link's peak deflection of the modes minus their quasi-static part (eq. 8); torque rate: RMS of Δτ/Δt over the control samples.\n\n| profile | run | mass settle | track settle, joints | RMS e, joints (rad) | max abs e, last 2 s, joints (rad) | outer mode 1 RMS after 2 s (m) | RMS τ, joints (N·m) | peak abs w / l, flexible links | valid | payload error RMS (m) | residual RMS, outer flexible link (m) | torque rate RMS, joints (N·m/s) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (p, runs) in all {
         for (name, m) in runs {
             let list = |v: &[f64], digits: usize| -> String {
@@ -500,6 +500,31 @@ mod tests {
             estimated: true,
             network_error_rms: net,
         }
+    }
+
+    /// The runs table's rows have the header's columns on an arm of any size, and the header
+    /// counts no joints or links of its own (a three-joint arm's lists are three long).
+    #[test]
+    fn the_runs_table_fits_any_arm() {
+        let mut three = run(1.0, [0.1, 0.1], 0.05);
+        three.track_settle_s = vec![Some(1.0); 3];
+        three.rms_error = vec![0.1; 3];
+        three.rms_tau = vec![10.0; 3];
+        let profile: Profile = [("w-ann".to_string(), three)].into_iter().collect();
+        let all: BTreeMap<String, Profile> = [("mine".to_string(), profile)].into_iter().collect();
+        let text = report(&all, &BTreeMap::new(), &BTreeMap::new());
+        let table: Vec<&str> = text
+            .lines()
+            .skip_while(|l| !l.starts_with("| profile | run |"))
+            .take_while(|l| l.starts_with('|'))
+            .collect();
+        let cells = |l: &str| l.matches(" | ").count();
+        assert_eq!(table.len(), 3, "header, rule and one run: {table:?}");
+        assert_eq!(cells(table[0]), cells(table[2]), "{table:?}");
+        for fixed in ["j1", "link 2", "link-2"] {
+            assert!(!table[0].contains(fixed), "{fixed} in {}", table[0]);
+        }
+        assert!(table[2].contains("1.00 s, 1.00 s, 1.00 s"), "{}", table[2]);
     }
 
     fn statuses(runs: &[(&str, RunMetrics)]) -> Vec<Status> {
