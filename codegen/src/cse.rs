@@ -67,6 +67,9 @@ impl OpCount {
     }
 }
 
+/// A tip slope as an angle input: marker symbol, terms, and the index in `angles` it precedes.
+type SlopeAtom = (SymId, Vec<(ExprId, Num)>, usize);
+
 /// A sum already lowered: its terms, its constant and the operation computing it.
 type LoweredSum = (Vec<(ExprId, Num)>, f64, OpId);
 
@@ -76,6 +79,8 @@ pub struct Program {
     memo: HashMap<Op, OpId>,
     lowered: HashMap<ExprId, OpId>,
     angles: Vec<SymId>,
+    /// Tip slopes as angles: marker symbol, terms, and the index in `angles` it precedes.
+    slopes: Vec<SlopeAtom>,
     /// Sums lowered so far (terms, constant, op), for reuse as partial sums.
     sums: Vec<LoweredSum>,
 }
@@ -88,8 +93,27 @@ impl Program {
             memo: HashMap::new(),
             lowered: HashMap::new(),
             angles,
+            slopes: Vec::new(),
             sums: Vec::new(),
         }
+    }
+
+    /// Adds tip slopes as angle inputs: `(marker, expression, i)` with the expression a sum of
+    /// modal coordinates that precedes `angles[i]` in the chain; a trig argument containing
+    /// the whole sum takes its sine and cosine as the input `marker` (docs/model.md §1.5).
+    pub fn with_slopes(mut self, store: &ExprStore, slopes: &[(SymId, ExprId, usize)]) -> Self {
+        self.slopes = slopes
+            .iter()
+            .map(|&(marker, e, before)| {
+                let terms = match store.node(e) {
+                    Node::Add(k, ts) if k.get() == 0.0 => ts.to_vec(),
+                    Node::Sym(_) => vec![(e, num(1.0))],
+                    _ => panic!("a tip slope is a sum of modal coordinates"),
+                };
+                (marker, terms, before)
+            })
+            .collect();
+        self
     }
 
     /// The operations, children before parents.
@@ -287,16 +311,35 @@ impl Program {
         self.intern(if sine { Op::Sin(a) } else { Op::Cos(a) })
     }
 
+    /// The angles and whole tip slopes an argument sums, in chain order (each slope before
+    /// the joint angle it turns), or `None` when it is not such a sum.
     fn angle_sum(&self, store: &ExprStore, arg: ExprId) -> Option<Vec<SymId>> {
         match store.node(arg) {
             Node::Sym(s) if self.angles.contains(s) => Some(vec![*s]),
-            Node::Add(k, ts) if k.get() == 0.0 => ts
-                .iter()
-                .map(|(t, c)| match store.node(*t) {
-                    Node::Sym(s) if c.get() == 1.0 && self.angles.contains(s) => Some(*s),
-                    _ => None,
-                })
-                .collect(),
+            Node::Add(k, ts) if k.get() == 0.0 => {
+                let mut atoms: Vec<(usize, SymId)> = Vec::new();
+                let mut rest: Vec<(ExprId, Num)> = Vec::new();
+                for &(t, c) in ts.iter() {
+                    match store.node(t) {
+                        Node::Sym(s) if c.get() == 1.0 && self.angles.contains(s) => {
+                            let k = self.angles.iter().position(|a| a == s).expect("angle");
+                            atoms.push((2 * k + 1, *s));
+                        }
+                        _ => rest.push((t, c)),
+                    }
+                }
+                for (marker, terms, before) in &self.slopes {
+                    if terms.iter().all(|t| rest.contains(t)) {
+                        rest.retain(|t| !terms.contains(t));
+                        atoms.push((2 * before, *marker));
+                    }
+                }
+                if !rest.is_empty() {
+                    return None;
+                }
+                atoms.sort_by_key(|&(key, _)| key);
+                Some(atoms.into_iter().map(|(_, s)| s).collect())
+            }
             _ => None,
         }
     }

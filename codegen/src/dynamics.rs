@@ -7,7 +7,7 @@
 //! relative angles symbolic instead of leaving trigonometric identities to a simplifier.
 
 use crate::expr::{ExprId, ExprStore, SymId};
-use crate::model::{BaseKind, Boundary, Model};
+use crate::model::{BaseKind, Boundary, Model, NextFrame};
 use crate::modes::LinkModes;
 
 /// Shape function of a material point's position along a link.
@@ -16,6 +16,29 @@ enum Shape {
     One,
     X,
     Phi(usize),
+    /// `Gjk(x)` of the axial shortening, pair index into [`crate::modes::Shortening::pairs`].
+    Short(usize),
+}
+
+/// A frame angle: Σ coefficient·symbol over joint angles (coefficient 1) and, past a
+/// tip-tangent link, its modal coordinates (coefficient φ′(l)).
+type Angle = Vec<(ExprId, f64)>;
+
+/// The tip slope w′i(li) = Σj φ′ij(li) qij of a tip-tangent link, which turns every frame
+/// outboard of it: an extra angle of `Trig`.
+#[derive(Clone, Debug)]
+pub struct TipSlope {
+    /// The link (0-based).
+    pub link: usize,
+    /// `Σj φ′ij(li) qij`.
+    pub expr: ExprId,
+    /// A symbol that appears in no expression, naming the slope's sine and cosine inputs.
+    pub symbol: SymId,
+    /// `(index in ζ, φ′ij(li))` of each term.
+    pub terms: Vec<(usize, f64)>,
+    /// Position in the chain's angle order: the slope precedes the joint angle
+    /// `angle_indices[before]`.
+    pub before: usize,
 }
 
 /// One term `R(α_frame)·v·shape(x)` of a position or a Jacobian column.
@@ -95,6 +118,8 @@ pub struct Dynamics {
     pub stiffness: Vec<f64>,
     /// Modes of each link.
     pub link_modes: Vec<LinkModes>,
+    /// Tip slopes of the tip-tangent links with modes, from the base outwards.
+    pub tip_slopes: Vec<TipSlope>,
     /// The same matrices in nested (Horner) form, which is what gets emitted.
     pub nested: Matrices,
 }
@@ -111,7 +136,7 @@ impl Dynamics {
             .iter()
             .map(|nm| s.symbol(&format!("{nm}_dot")))
             .collect();
-        let link_modes: Vec<LinkModes> = model.links.iter().map(LinkModes::new).collect();
+        let link_modes: Vec<LinkModes> = LinkModes::chain(&model.links);
         let free = model.is_free_floating();
         let n_links = model.links.len();
         // ζ = [x0, y0, θ0 (free-floating only), θ1 … θN, modes link by link]: `Layout`.
@@ -127,12 +152,40 @@ impl Dynamics {
         };
         let modal_start: Vec<usize> = (0..n_links).map(|i| layout.link_mode_start(i)).collect();
 
-        // Frame f: 0 inertial, 1 base, 1 + i link i; its angle is the sum of these symbols.
-        let mut frame_angles: Vec<Vec<ExprId>> =
-            vec![vec![], if free { vec![theta(0)] } else { vec![] }];
+        // Frame f: 0 inertial, 1 base, 1 + i link i; its angle is the sum of these terms: the
+        // joint angles, and past a tip-tangent link the tip slope Σj φ′ij(li) qij.
+        let mut frame_angles: Vec<Angle> =
+            vec![vec![], if free { vec![(theta(0), 1.0)] } else { vec![] }];
+        let mut tip_slopes: Vec<TipSlope> = Vec::new();
         for i in 1..=n_links {
             let mut a = frame_angles[i].clone();
-            a.push(theta(i));
+            if i >= 2 && model.links[i - 2].next_frame == NextFrame::TipTangent {
+                let lm = &link_modes[i - 2];
+                let terms: Vec<(usize, f64)> = lm
+                    .modes
+                    .iter()
+                    .enumerate()
+                    .map(|(j, m)| (modal_start[i - 2] + j, m.slope))
+                    .collect();
+                a.extend(terms.iter().map(|&(k, c)| (zeta[k], c)));
+                if !terms.is_empty() {
+                    let ops: Vec<(ExprId, f64)> =
+                        terms.iter().map(|&(k, c)| (zeta[k], c)).collect();
+                    let expr = s.linear(&ops);
+                    let marker = s.symbol(&format!("tip_slope{}", i - 1));
+                    tip_slopes.push(TipSlope {
+                        link: i - 2,
+                        expr,
+                        symbol: s.as_symbol(marker).expect("symbol"),
+                        terms,
+                        before: angle_indices
+                            .iter()
+                            .position(|&k| zeta[k] == theta(i))
+                            .expect("joint angle"),
+                    });
+                }
+            }
+            a.push((theta(i), 1.0));
             frame_angles.push(a);
         }
 
@@ -183,12 +236,36 @@ impl Dynamics {
                     v: [zero, qj],
                 });
             }
+            // Foreshortening: u(x) = −½ Σjk qj qk Gjk(x), each unordered pair once.
+            let shortening: Vec<(ExprId, f64)> = match &lm.shortening {
+                None => Vec::new(),
+                Some(sh) => sh
+                    .pairs
+                    .iter()
+                    .map(|&(j, k)| {
+                        let c = if j == k { -0.5 } else { -1.0 };
+                        let qq = s.mul2(q[j], q[k]);
+                        (s.scale(c, qq), c)
+                    })
+                    .collect(),
+            };
+            for (p, &(u, _)) in shortening.iter().enumerate() {
+                field.push(Term {
+                    frame,
+                    shape: Shape::Short(p),
+                    v: [u, zero],
+                });
+            }
             bodies.push(Body {
                 terms: field,
                 gram: beam_gram(link.density, lm),
                 payload: false,
             });
-            let l = s.num(link.length);
+            let mut end: Vec<(ExprId, f64)> = vec![(s.num(1.0), link.length)];
+            if let Some(sh) = &lm.shortening {
+                end.extend(shortening.iter().zip(&sh.end).map(|(&(u, _), &g)| (u, g)));
+            }
+            let l = s.linear(&end);
             let tip: Vec<(ExprId, f64)> = q
                 .iter()
                 .zip(&lm.modes)
@@ -323,6 +400,7 @@ impl Dynamics {
             payload_jacobian,
             stiffness,
             link_modes,
+            tip_slopes,
             nested,
         }
     }
@@ -359,7 +437,22 @@ fn beam_gram(rho: f64, lm: &LinkModes) -> Box<dyn Fn(Shape, Shape) -> f64> {
     let l = lm.length;
     let integral: Vec<f64> = lm.modes.iter().map(|m| m.integral).collect();
     let moment: Vec<f64> = lm.modes.iter().map(|m| m.first_moment).collect();
+    let gram = lm.gram.clone();
+    let short = lm.shortening.clone();
     Box::new(move |a, b| {
+        let (a, b) = if a <= b { (a, b) } else { (b, a) };
+        if let Shape::Short(q) = b {
+            let sh = short
+                .as_ref()
+                .expect("shortening shapes need their integrals");
+            return rho
+                * match a {
+                    Shape::One => sh.integral[q],
+                    Shape::X => sh.first_moment[q],
+                    Shape::Phi(m) => sh.with_mode[m][q],
+                    Shape::Short(p) => sh.product[p][q],
+                };
+        }
         let (a, b) = if a <= b { (a, b) } else { (b, a) };
         rho * match (a, b) {
             (Shape::One, Shape::One) => l,
@@ -367,21 +460,15 @@ fn beam_gram(rho: f64, lm: &LinkModes) -> Box<dyn Fn(Shape, Shape) -> f64> {
             (Shape::X, Shape::X) => l * l * l / 3.0,
             (Shape::One, Shape::Phi(j)) => integral[j],
             (Shape::X, Shape::Phi(j)) => moment[j],
-            // Mode shapes are orthogonal with ∫φ² = l (docs/model.md §1).
-            (Shape::Phi(i), Shape::Phi(j)) => {
-                if i == j {
-                    l
-                } else {
-                    0.0
-                }
-            }
+            // ∫φiφj: l δij, except between a tip-loaded cantilever's shapes (docs/model.md §1.4).
+            (Shape::Phi(i), Shape::Phi(j)) => gram[i][j],
             _ => unreachable!("shapes are ordered"),
         }
     })
 }
 
 /// `Σ R(α_f)·v` of a point given as terms (shape 1), expanded to a sum of monomials.
-fn point_position(s: &mut ExprStore, terms: &[Term], frames: &[Vec<ExprId>]) -> Vec<ExprId> {
+fn point_position(s: &mut ExprStore, terms: &[Term], frames: &[Angle]) -> Vec<ExprId> {
     let (mut xs, mut ys) = (Vec::new(), Vec::new());
     for t in terms {
         debug_assert_eq!(t.shape, Shape::One, "a point has only the constant shape");
@@ -414,7 +501,7 @@ fn point_position(s: &mut ExprStore, terms: &[Term], frames: &[Vec<ExprId>]) -> 
 fn jacobian_column(
     s: &mut ExprStore,
     terms: &[Term],
-    frames: &[Vec<ExprId>],
+    frames: &[Angle],
     sym: SymId,
     var: ExprId,
 ) -> Vec<Term> {
@@ -442,9 +529,13 @@ fn jacobian_column(
                 v: dv,
             },
         );
-        if frames[t.frame].contains(&var) {
-            // ∂/∂α R(α)v = R(α)·(−v_y, v_x).
-            let rot = [s.neg(t.v[1]), t.v[0]];
+        if let Some(&(_, c)) = frames[t.frame].iter().find(|(x, _)| *x == var) {
+            // ∂/∂ζk R(α)v = (∂α/∂ζk) R(α)·(−v_y, v_x).
+            let rot = if c == 1.0 {
+                [s.neg(t.v[1]), t.v[0]]
+            } else {
+                [s.scale(-c, t.v[1]), s.scale(c, t.v[0])]
+            };
             push(
                 s,
                 Term {
@@ -464,7 +555,7 @@ fn gram_dot(
     ja: &[Term],
     jb: &[Term],
     gram: &dyn Fn(Shape, Shape) -> f64,
-    frames: &[Vec<ExprId>],
+    frames: &[Angle],
 ) -> ExprId {
     let mut parts = Vec::new();
     for ta in ja {
@@ -493,10 +584,10 @@ fn gram_dot(
     s.linear(&parts)
 }
 
-/// `α_b − α_a` for frames whose angles are sums of joint angles.
-fn relative_angle(s: &mut ExprStore, a: &[ExprId], b: &[ExprId]) -> ExprId {
-    let mut ops: Vec<(ExprId, f64)> = b.iter().map(|&x| (x, 1.0)).collect();
-    ops.extend(a.iter().map(|&x| (x, -1.0)));
+/// `α_b − α_a` for frames whose angles are linear in the coordinates.
+fn relative_angle(s: &mut ExprStore, a: &[(ExprId, f64)], b: &[(ExprId, f64)]) -> ExprId {
+    let mut ops: Vec<(ExprId, f64)> = b.to_vec();
+    ops.extend(a.iter().map(|&(x, c)| (x, -c)));
     s.linear(&ops)
 }
 
@@ -572,6 +663,8 @@ mod tests {
             boundary: Boundary::Rigid,
             modes: 0,
             hub_mass: 3.0,
+            next_frame: NextFrame::Undeflected,
+            foreshortening: false,
         };
         let d = Dynamics::derive(&fixed(vec![link]));
         assert_eq!(d.names, ["theta1"]);
@@ -591,6 +684,8 @@ mod tests {
             boundary: Boundary::ClampedFree,
             modes: 1,
             hub_mass: 0.0,
+            next_frame: NextFrame::Undeflected,
+            foreshortening: false,
         };
         let d = Dynamics::derive(&fixed(vec![link]));
         let lm = &d.link_modes[0].modes[0];
@@ -622,6 +717,8 @@ mod tests {
             boundary: Boundary::ClampedFree,
             modes: 1,
             hub_mass: 0.0,
+            next_frame: NextFrame::Undeflected,
+            foreshortening: false,
         };
         let d = Dynamics::derive(&fixed(vec![link]));
         let tip = d.link_modes[0].modes[0].tip;

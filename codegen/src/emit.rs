@@ -88,7 +88,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         .chain([
             "#![no_std]\n\n".to_string(),
             "// Formatted by prettyplease at generation time, not by rustfmt.\n".to_string(),
-            "#[rustfmt::skip]\nmod dynamics;\n\npub use dynamics::*;\n".to_string(),
+            "#[rustfmt::skip]\nmod dynamics;\n#[rustfmt::skip]\nmod mode_convergence;\n\npub use dynamics::*;\npub use mode_convergence::*;\n".to_string(),
         ])
         .collect();
     let module_doc = format!(
@@ -103,6 +103,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
     let trig_doc = format!(
         " Sines and cosines of the joint angles {angle_list}, the only transcendental inputs."
     );
+    let slopes = &dynamics.tip_slopes;
     let trig_new = {
         let lines = dynamics.angle_indices.iter().enumerate().map(|(k, &i)| {
             let (sv, cv) = (format_ident!("s{}", k), format_ident!("c{}", k));
@@ -111,11 +112,51 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         });
         let sins = (0..angles.len()).map(|k| format_ident!("s{}", k));
         let coss = (0..angles.len()).map(|k| format_ident!("c{}", k));
+        let tip_lines = slopes.iter().map(|t| {
+            let (sv, cv) = (
+                format_ident!("s_tip{}", t.link + 1),
+                format_ident!("c_tip{}", t.link + 1),
+            );
+            let slope = format_ident!("slope{}", t.link + 1);
+            let terms = t.terms.iter().enumerate().map(|(j, &(k, _))| {
+                let c = format_ident!("LINK{}_MODE{}_SLOPE", t.link + 1, j + 1);
+                let k = lit(k);
+                quote!(modal::#c * zeta[#k])
+            });
+            quote! {
+                let #slope = #(#terms)+*;
+                let (#sv, #cv) = sin_cos(#slope);
+            }
+        });
+        let tip_fields = (!slopes.is_empty()).then(|| {
+            let s = slopes.iter().map(|t| format_ident!("s_tip{}", t.link + 1));
+            let c = slopes.iter().map(|t| format_ident!("c_tip{}", t.link + 1));
+            quote!(tip_sin: [#(#s),*], tip_cos: [#(#c),*])
+        });
         quote! {
             #(#lines)*
-            Trig { sin: [#(#sins),*], cos: [#(#coss),*] }
+            #(#tip_lines)*
+            Trig { sin: [#(#sins),*], cos: [#(#coss),*], #tip_fields }
         }
     };
+    let tip_struct = (!slopes.is_empty()).then(|| {
+        quote! {
+            /// Sines of the tip slopes, in [`TIP_SLOPE_LINKS`] order.
+            pub tip_sin: [f64; TIP_SLOPES],
+            /// Cosines of the tip slopes, in [`TIP_SLOPE_LINKS`] order.
+            pub tip_cos: [f64; TIP_SLOPES],
+        }
+    });
+    let tip_consts = (!slopes.is_empty()).then(|| {
+        let nt = lit(slopes.len());
+        let links = slopes.iter().map(|t| lit(t.link + 1));
+        quote! {
+            /// Number of tip-tangent links with modes: each turns the frames outboard of it by its tip slope w′(l) = Σj φ′j(l) qj, whose sine and cosine are inputs in [`Trig`].
+            pub const TIP_SLOPES: usize = #nt;
+            /// The link (1-based) of each tip slope of [`Trig`].
+            pub const TIP_SLOPE_LINKS: [usize; TIP_SLOPES] = [#(#links),*];
+        }
+    });
     let sin_cos = sin_cos_tokens();
     let mass = emit_function(
         dynamics,
@@ -209,6 +250,11 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         None => " Largest payload mass the model file allows (kg): unbounded, the file sets no `[payload] max_mass`.",
     };
     let stiffness = dynamics.stiffness.iter().map(|&k| float(k));
+    let stiffness_doc = if dynamics.link_modes.iter().any(|lm| lm.load.is_some()) {
+        " Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi ∫(φij″)² dx: EIi βij⁴ li, plus the tip terms on a tip-loaded link (K stays diagonal there too)."
+    } else {
+        " Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi βij⁴ li."
+    };
     let coordinate_names = names.iter().map(|s| s.as_str());
     let angle_indices = dynamics.angle_indices.iter().map(|&i| lit(i));
     let modal = modal_constants(dynamics);
@@ -256,10 +302,11 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         pub const ANGLE_INDICES: [usize; ANGLES] = [#(#angle_indices),*];
         /// True when the base is free-floating (ζ starts with x0, y0, θ0).
         pub const FREE_FLOATING: bool = #free;
-        /// Diagonal of the stiffness matrix K (zero on rigid coordinates), kij = EIi βij⁴ li.
+        #[doc = #stiffness_doc]
         pub const STIFFNESS: [f64; DOF] = [#(#stiffness),*];
         #[doc = #max_payload_doc]
         pub const MAX_PAYLOAD: f64 = #max_payload;
+        #tip_consts
 
         #[doc = #trig_doc]
         #[derive(Copy, Clone, Debug, PartialEq)]
@@ -268,6 +315,7 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
             pub sin: [f64; ANGLES],
             /// Cosines, in [`ANGLE_INDICES`] order.
             pub cos: [f64; ANGLES],
+            #tip_struct
         }
 
         impl Trig {
@@ -394,7 +442,12 @@ fn mode_shape_tokens(d: &Dynamics) -> TokenStream {
                 Boundary::ClampedFree => {
                     clamped = true;
                     let (sigma, one_minus_sigma) = (constant("SIGMA"), constant("ONE_MINUS_SIGMA"));
-                    quote! { #k => clamped_free(#beta, #sigma, #one_minus_sigma, x), }
+                    if lm.load.is_some() {
+                        let amplitude = constant("AMPLITUDE");
+                        quote! { #k => #amplitude * clamped_free(#beta, #sigma, #one_minus_sigma, x), }
+                    } else {
+                        quote! { #k => clamped_free(#beta, #sigma, #one_minus_sigma, x), }
+                    }
                 }
                 Boundary::Rigid => unreachable!("rigid links have no modes"),
             });
@@ -529,8 +582,18 @@ fn sym(d: &Dynamics, e: ExprId) -> SymId {
     d.store.as_symbol(e).expect("coordinate is a symbol")
 }
 
+/// A program whose trig inputs are the joint angles and the tip slopes.
+fn program(d: &Dynamics, angles: &[SymId]) -> Program {
+    let slopes: Vec<(SymId, ExprId, usize)> = d
+        .tip_slopes
+        .iter()
+        .map(|t| (t.symbol, t.expr, t.before))
+        .collect();
+    Program::new(angles.to_vec()).with_slopes(&d.store, &slopes)
+}
+
 fn count(d: &Dynamics, angles: &[SymId], m: &[Vec<ExprId>]) -> OpCount {
-    let mut p = Program::new(angles.to_vec());
+    let mut p = program(d, angles);
     let entries: Vec<ExprId> = m.iter().flatten().copied().collect();
     let outs = lower_all(&d.store, &mut p, &entries);
     p.count(&outs)
@@ -572,7 +635,7 @@ fn emit_function(
     with_rates: bool,
     outputs: &[Output],
 ) -> TokenStream {
-    let mut p = Program::new(angles.to_vec());
+    let mut p = program(d, angles);
     // (output name, index path, op)
     let mut pending: Vec<(&'static str, Vec<usize>, ExprId)> = Vec::new();
     for out in outputs {
@@ -616,8 +679,19 @@ fn emit_function(
         (format_ident!("{}", nm), quote!(#arr[#idx]))
     };
     let trig = |s: SymId, is_sin: bool| {
+        let prefix = if is_sin { "s" } else { "c" };
+        if let Some(k) = d.tip_slopes.iter().position(|t| t.symbol == s) {
+            let ident = format_ident!("{}_tip{}", prefix, d.tip_slopes[k].link + 1);
+            let field = if is_sin {
+                quote!(tip_sin)
+            } else {
+                quote!(tip_cos)
+            };
+            let k = lit(k);
+            return (ident, quote!(trig.#field[#k]));
+        }
         let k = lit(angle_pos(&s));
-        let ident = format_ident!("{}{}", if is_sin { "s" } else { "c" }, trig_suffix(d, s));
+        let ident = format_ident!("{}{}", prefix, trig_suffix(d, s));
         let field = if is_sin { quote!(sin) } else { quote!(cos) };
         (ident, quote!(trig.#field[#k]))
     };
@@ -996,9 +1070,30 @@ fn modal_constants(d: &Dynamics) -> TokenStream {
                 ("TIP", m.tip, "tip deflection φ(l)"),
                 ("INTEGRAL", m.integral, "∫₀ˡ φ dx (m)"),
                 ("FIRST_MOMENT", m.first_moment, "∫₀ˡ x φ dx (m²)"),
-                ("STIFFNESS", m.stiffness, "modal stiffness EI β⁴ l (N/m)"),
+                (
+                    "STIFFNESS",
+                    m.stiffness,
+                    if lm.load.is_some() {
+                        "modal stiffness EI ∫ (φ″)² dx (N/m)"
+                    } else {
+                        "modal stiffness EI β⁴ l (N/m)"
+                    },
+                ),
             ];
-            for (suffix, v, what) in entries {
+            let loaded = [
+                (
+                    "AMPLITUDE",
+                    m.amplitude,
+                    "scale of the tip-loaded cantilever shape, so that ∫₀ˡ φ² dx = l",
+                ),
+                (
+                    "SLOPE",
+                    m.slope,
+                    "tip slope φ′(l) (1/m), which turns the next link's frame",
+                ),
+            ];
+            let loaded = if lm.load.is_some() { &loaded[..] } else { &[] };
+            for &(suffix, v, what) in entries.iter().chain(loaded) {
                 let ident = format_ident!("{}_{}", prefix, suffix);
                 let doc = format!(" Link {}, mode {}: {what}.", i + 1, j + 1);
                 let v = float(v);
@@ -1059,4 +1154,38 @@ fn parameter_constants(model: &Model) -> TokenStream {
             pub const BOUNDARY: [&str; LINKS] = [#(#bcs),*];
         }
     }
+}
+
+/// `src/mode_convergence.rs`: the frequencies of [`crate::mode_convergence`] as constants, each
+/// rounded to 12 significant digits (so a last-bit change in an eigensolver is no diff).
+pub fn mode_convergence_file(c: &crate::mode_convergence::Convergence, source: &str) -> String {
+    let round = |v: f64| float(format!("{v:.11e}").parse::<f64>().expect("a float"));
+    let list = |v: &[f64]| {
+        let v = v.iter().map(|&x| round(x));
+        quote!([#(#v),*])
+    };
+    let (held, free) = (list(&c.model.held), list(&c.model.free));
+    let (held_ref, free_ref) = (list(&c.reference.held), list(&c.reference.free));
+    let reference = lit(crate::mode_convergence::REFERENCE_MODES);
+    let doc = format!(
+        " How many modes are enough (docs/model.md §1.8): frequencies at θ = 0, q = 0, no payload. Generated from {source}; do not edit."
+    );
+    let tokens = quote! {
+        #![doc = #doc]
+
+        use crate::MODES;
+
+        /// Modes per flexible link of the reference the frequencies below are compared with.
+        pub const REFERENCE_MODES_PER_LINK: usize = #reference;
+        /// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
+        pub const HELD_FREQUENCIES: [f64; MODES] = #held;
+        /// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+        pub const HELD_FREQUENCIES_REFERENCE: [f64; MODES] = #held_ref;
+        /// Joints-free flexible frequencies (rad/s), ascending, with this model's modes.
+        pub const FREE_FREQUENCIES: [f64; MODES] = #free;
+        /// The lowest [`MODES`] joints-free frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+        pub const FREE_FREQUENCIES_REFERENCE: [f64; MODES] = #free_ref;
+    };
+    let file: syn::File = syn::parse2(tokens).expect("generated tokens parse as a Rust file");
+    prettyplease::unparse(&file)
 }

@@ -10,6 +10,7 @@ pub mod dynamics;
 pub mod emit;
 pub mod expr;
 pub mod listing;
+pub mod mode_convergence;
 pub mod model;
 pub mod modes;
 pub mod quadrature;
@@ -18,6 +19,13 @@ pub mod registry;
 pub use dynamics::Dynamics;
 pub use emit::GeneratedCrate;
 pub use model::{Model, ModelError};
+
+/// The mode-count check of a model and its generated `src/mode_convergence.rs`.
+pub fn mode_convergence(model: &Model, source: &str) -> (mode_convergence::Convergence, String) {
+    let c = mode_convergence::Convergence::of(model);
+    let file = emit::mode_convergence_file(&c, source);
+    (c, file)
+}
 
 /// Derives and emits the crate of a model; `source` is the model path written in headers.
 pub fn generate(model: &Model, source: &str) -> (Dynamics, GeneratedCrate) {

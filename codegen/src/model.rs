@@ -57,6 +57,27 @@ impl Boundary {
     }
 }
 
+/// Where link i+1's frame and joint sit on link i (docs/model.md §1.5).
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum NextFrame {
+    /// The next motor is bolted to the deflected tip: link i+1's frame turns with link i's tip
+    /// slope w′i(li), and the motor's reaction acts at that tip.
+    TipTangent,
+    /// Link i+1's angle is measured from link i's undeflected axis (its chord or root tangent).
+    Undeflected,
+}
+
+impl NextFrame {
+    /// The name used in model files.
+    pub fn name(self) -> &'static str {
+        match self {
+            NextFrame::TipTangent => "tip-tangent",
+            NextFrame::Undeflected => "undeflected",
+        }
+    }
+}
+
 /// The base of the chain.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Base {
@@ -81,6 +102,10 @@ pub struct Link {
     pub modes: usize,
     /// Point mass at the link's root joint (kg).
     pub hub_mass: f64,
+    /// How the next link's frame sits on this one's end (the last link's is `Undeflected`).
+    pub next_frame: NextFrame,
+    /// Axial shortening u(x) = −½∫₀ˣ (w′)² dξ kept in the positions (docs/model.md §1.7).
+    pub foreshortening: bool,
 }
 
 /// A validated model.
@@ -145,6 +170,8 @@ struct RawLink {
     boundary: Boundary,
     modes: Option<i64>,
     hub_mass: Option<f64>,
+    next_frame: Option<NextFrame>,
+    foreshortening: Option<bool>,
 }
 
 impl Model {
@@ -315,6 +342,37 @@ impl Model {
                     (ei, modes as usize)
                 }
             };
+            let last = i + 1 == raw.links.len();
+            let next_frame = match (l.next_frame, l.boundary) {
+                (Some(_), _) if last => {
+                    return Err(err(
+                        f("next_frame"),
+                        "the last link has no next joint; remove it".into(),
+                    ))
+                }
+                (Some(NextFrame::TipTangent), Boundary::PinnedPinned | Boundary::Rigid) => {
+                    return Err(err(
+                        f("next_frame"),
+                        format!(
+                            "\"tip-tangent\" needs a clamped-free link; a {} link's next frame is \
+                             \"undeflected\" (remove it)",
+                            l.boundary.name()
+                        ),
+                    ))
+                }
+                (Some(frame), _) => frame,
+                (None, Boundary::ClampedFree) if !last => NextFrame::TipTangent,
+                (None, _) => NextFrame::Undeflected,
+            };
+            let foreshortening = l.foreshortening.unwrap_or(false);
+            if foreshortening && (l.boundary == Boundary::Rigid || modes == 0) {
+                return Err(err(
+                    f("foreshortening"),
+                    "needs a flexible link with modes (a link without modes does not shorten); \
+                     remove it"
+                        .into(),
+                ));
+            }
             links.push(Link {
                 length,
                 density,
@@ -322,6 +380,8 @@ impl Model {
                 boundary: l.boundary,
                 modes,
                 hub_mass,
+                next_frame,
+                foreshortening,
             });
         }
         let max_payload = match &raw.payload {

@@ -50,6 +50,21 @@ impl GaussLegendre {
         }
         total
     }
+
+    /// The nodes and weights `(x, w)` of the composite rule on `panels` sub-intervals of
+    /// [a, b], for integrals of tabulated values: `∫ₐᵇ f ≈ Σ w f(x)`.
+    pub fn composite_nodes(&self, a: f64, b: f64, panels: usize) -> Vec<(f64, f64)> {
+        let h = (b - a) / panels as f64;
+        (0..panels)
+            .flat_map(|p| {
+                let mid = a + h * p as f64 + 0.5 * h;
+                self.nodes
+                    .iter()
+                    .zip(&self.weights)
+                    .map(move |(x, w)| (mid + 0.5 * h * x, 0.5 * h * w))
+            })
+            .collect()
+    }
 }
 
 /// `(Pₙ(x), Pₙ'(x))`.

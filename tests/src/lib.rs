@@ -187,3 +187,155 @@ pub fn combine<const N: usize>(a: &[[f64; N]; N], b: &[[f64; N]; N], m: f64) -> 
 pub fn max_abs<const N: usize>(a: &[[f64; N]; N]) -> f64 {
     a.iter().flatten().fold(0.0, |m, x| m.max(x.abs()))
 }
+
+/// The rigid outboard chain on link `i`'s tip, straight: (mass, first moment along the tip
+/// tangent, moment of inertia about the tip), the next hub included, written out here
+/// independently of the generator's `TipLoad`.
+pub fn outboard_load(model: &Model, i: usize) -> (f64, f64, f64) {
+    let (mut mass, mut moment, mut inertia, mut r) = (0.0, 0.0, 0.0, 0.0);
+    for link in &model.links[i + 1..] {
+        let m = link.density * link.length;
+        // A hub at r, a uniform rod over [r, r + l]: inertia ρ∫x² dx about the tip.
+        mass += link.hub_mass + m;
+        moment += link.hub_mass * r + m * (r + link.length / 2.0);
+        inertia +=
+            link.hub_mass * r * r + link.density * ((r + link.length).powi(3) - r.powi(3)) / 3.0;
+        r += link.length;
+    }
+    (mass, moment, inertia)
+}
+
+/// Mode j (1-based) of a clamped beam (length l, density ρ) whose tip carries a rigid body
+/// (mass, first moment, inertia about the tip), found independently of the generator: the
+/// shape is a e^{β(x−l)} + b e^{−βx} + c cos βx + d sin βx (every term bounded on [0, l]),
+/// the 4×4 matrix of the clamped root and the two tip conditions EI φ″ = ω²(Sφ + Jφ′),
+/// EI φ‴ = −ω²(Mφ + Sφ′) is scanned in βl for sign changes of its determinant and bisected,
+/// and the shape is its null vector (SVD), scaled to ∫φ² = l with φ″(0) > 0.
+#[derive(Clone, Copy, Debug)]
+pub struct LoadedCantilever {
+    /// Wavenumber β (1/m).
+    pub beta: f64,
+    /// Length (m).
+    pub length: f64,
+    /// (a, b, c, d), scaled.
+    pub coefficients: [f64; 4],
+}
+
+impl LoadedCantilever {
+    /// The j-th mode of the loaded cantilever.
+    pub fn new(j: usize, length: f64, density: f64, load: (f64, f64, f64)) -> LoadedCantilever {
+        let (mass, moment, inertia) = load;
+        let matrix = |lam: f64| {
+            let eps = (-lam).exp();
+            let (s, c) = lam.sin_cos();
+            let (m, sm, jm) = (
+                lam * mass / (density * length),
+                lam * lam * moment / (density * length * length),
+                lam.powi(3) * inertia / (density * length.powi(3)),
+            );
+            // f^(k)(l)/β^k for k = 0..3 of each basis function.
+            let d = [
+                [1.0, 1.0, 1.0, 1.0],
+                [eps, -eps, eps, -eps],
+                [c, -s, -c, s],
+                [s, c, -s, -c],
+            ];
+            let mut a = nalgebra::Matrix4::zeros();
+            let root = [[eps, 1.0, 1.0, 0.0], [eps, -1.0, 0.0, 1.0]];
+            for f in 0..4 {
+                a[(0, f)] = root[0][f];
+                a[(1, f)] = root[1][f];
+                a[(2, f)] = d[f][2] - sm * d[f][0] - jm * d[f][1];
+                a[(3, f)] = d[f][3] + m * d[f][0] + sm * d[f][1];
+            }
+            a
+        };
+        let det = |lam: f64| matrix(lam).determinant();
+        let (mut lo, mut found) = (0.01, 0);
+        let lam = loop {
+            let hi = lo + 0.01;
+            if (det(lo) > 0.0) != (det(hi) > 0.0) {
+                found += 1;
+                if found == j {
+                    let (mut a, mut b) = (lo, hi);
+                    let fa = det(a) > 0.0;
+                    while b - a > 4.0 * f64::EPSILON * b {
+                        let mid = 0.5 * (a + b);
+                        if (det(mid) > 0.0) == fa {
+                            a = mid;
+                        } else {
+                            b = mid;
+                        }
+                    }
+                    break 0.5 * (a + b);
+                }
+            }
+            lo = hi;
+        };
+        let svd = matrix(lam).svd(false, true);
+        let v_t = svd.v_t.expect("V requested");
+        let k = svd
+            .singular_values
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .expect("four singular values")
+            .0;
+        let v = [v_t[(k, 0)], v_t[(k, 1)], v_t[(k, 2)], v_t[(k, 3)]];
+        let mut shape = LoadedCantilever {
+            beta: lam / length,
+            length,
+            coefficients: v,
+        };
+        let norm: f64 = gauss_legendre(24)
+            .iter()
+            .flat_map(|&(t, w)| {
+                (0..16).map(move |p| {
+                    let h = length / 16.0;
+                    (h * (p as f64 + 0.5 + 0.5 * t), 0.5 * h * w)
+                })
+            })
+            .map(|(x, w)| w * shape.value(x).powi(2))
+            .sum();
+        let sign = if shape.curvature(0.0) > 0.0 {
+            1.0
+        } else {
+            -1.0
+        };
+        let scale = sign * (length / norm).sqrt();
+        shape.coefficients = v.map(|c| c * scale);
+        shape
+    }
+
+    /// The k-th derivative at x.
+    pub fn derivative(&self, k: i32, x: f64) -> f64 {
+        let b = self.beta;
+        let [a, bb, c, d] = self.coefficients;
+        let grow = (b * (x - self.length)).exp();
+        let decay = (-b * x).exp();
+        let (s, co) = (b * x).sin_cos();
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let (cos_k, sin_k) = match k.rem_euclid(4) {
+            0 => (co, s),
+            1 => (-s, co),
+            2 => (-co, -s),
+            _ => (s, -co),
+        };
+        b.powi(k) * (a * grow + bb * sign * decay + c * cos_k + d * sin_k)
+    }
+
+    /// φ(x).
+    pub fn value(&self, x: f64) -> f64 {
+        self.derivative(0, x)
+    }
+
+    /// φ′(x).
+    pub fn slope(&self, x: f64) -> f64 {
+        self.derivative(1, x)
+    }
+
+    /// φ″(x).
+    pub fn curvature(&self, x: f64) -> f64 {
+        self.derivative(2, x)
+    }
+}

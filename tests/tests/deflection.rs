@@ -30,10 +30,10 @@
 use flexarm::model::deflection::{LinkDeflection, LinkPeak, STATIONS};
 use flexarm::model::Shape;
 use flexarm::GeneratedModel;
-use flexarm_codegen::model::{Boundary, Model};
+use flexarm_codegen::model::{Boundary, Model, NextFrame};
 use flexarm_tests::{
-    cantilever_root, for_every_model, gauss_legendre, model_file, random_state, rng,
-    workspace_root, ModelCheck,
+    cantilever_root, for_every_model, gauss_legendre, model_file, outboard_load, random_state, rng,
+    workspace_root, LoadedCantilever, ModelCheck,
 };
 use rand::Rng;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -91,10 +91,25 @@ enum Eigenfunction {
     Pinned { beta: f64 },
     /// `cosh βx − cos βx − σ(sinh βx − sin βx)`.
     Cantilever { beta: f64, sigma: f64 },
+    /// A tip-tangent link's cantilever loaded by the rigid outboard chain (the fixtures' own
+    /// 4×4 solution, in a form with every term bounded).
+    Loaded(LoadedCantilever),
 }
 
 impl Eigenfunction {
-    fn new(boundary: Boundary, j: usize, l: f64) -> Eigenfunction {
+    fn new(model: &Model, link: usize, j: usize) -> Eigenfunction {
+        let (boundary, l) = (model.links[link].boundary, model.links[link].length);
+        if boundary == Boundary::ClampedFree
+            && model.links[link].next_frame == NextFrame::TipTangent
+        {
+            let load = outboard_load(model, link);
+            return Eigenfunction::Loaded(LoadedCantilever::new(
+                j,
+                l,
+                model.links[link].density,
+                load,
+            ));
+        }
         match boundary {
             Boundary::PinnedPinned => Eigenfunction::Pinned {
                 beta: j as f64 * PI / l,
@@ -113,6 +128,7 @@ impl Eigenfunction {
     fn beta(self) -> f64 {
         match self {
             Eigenfunction::Pinned { beta } | Eigenfunction::Cantilever { beta, .. } => beta,
+            Eigenfunction::Loaded(shape) => shape.beta,
         }
     }
 
@@ -135,6 +151,7 @@ impl Eigenfunction {
                 };
                 beta.powi(d as i32) * v
             }
+            Eigenfunction::Loaded(shape) => shape.derivative(d as i32, x),
         }
     }
 
@@ -147,7 +164,7 @@ impl Eigenfunction {
     /// comparison (the textbook form loses ε·cosh βl to cancellation).
     fn stable_value(self, x: f64, l: f64) -> f64 {
         match self {
-            Eigenfunction::Pinned { .. } => self.value(x),
+            Eigenfunction::Pinned { .. } | Eigenfunction::Loaded(_) => self.value(x),
             Eigenfunction::Cantilever { beta, sigma } => {
                 let bl = beta * l;
                 let one_minus_sigma = (bl.sin() - bl.cos() - (-bl).exp()) / (bl.sinh() + bl.sin());
@@ -170,6 +187,8 @@ impl Eigenfunction {
 struct LinkShapes {
     link: usize,
     length: f64,
+    /// The model file's `foreshortening`.
+    foreshortening: bool,
     boundary: Boundary,
     /// Index of its first mode among all the model's modes.
     first_mode: usize,
@@ -182,11 +201,12 @@ fn links(model: &Model) -> Vec<LinkShapes> {
     let mut out = Vec::new();
     for (link, l) in model.links.iter().enumerate() {
         let shapes: Vec<Eigenfunction> = (1..=l.modes)
-            .map(|j| Eigenfunction::new(l.boundary, j, l.length))
+            .map(|j| Eigenfunction::new(model, link, j))
             .collect();
         out.push(LinkShapes {
             link,
             length: l.length,
+            foreshortening: l.foreshortening,
             boundary: l.boundary,
             first_mode,
             shapes,
@@ -264,6 +284,11 @@ impl ModelCheck for ShapesAreTheEigenfunctions {
                         "{name}: mode {mode} (link {}) at x = {x}: {got}, textbook {want}",
                         link.link + 1
                     );
+                    // The fixtures' loaded cantilever is itself in a bounded form: its root
+                    // and null vector, found independently, agree to the rounding bound above.
+                    if let Eigenfunction::Loaded(_) = shape {
+                        continue;
+                    }
                     let stable = shape.stable_value(x, link.length);
                     worst_stable = worst_stable.max((got - stable).abs());
                     assert!(
@@ -318,8 +343,13 @@ impl ModelCheck for ShapesAreNormalised {
                     }
                 }
             }
+            let loaded = matches!(link.shapes.first(), Some(Eigenfunction::Loaded(_)));
             for i in 0..n {
                 for j in 0..n {
+                    // A loaded cantilever's shapes are orthogonal only with the tip body's terms.
+                    if loaded && i != j {
+                        continue;
+                    }
                     let want = if i == j { l } else { 0.0 };
                     let err = (gram[i][j] - want).abs() / l;
                     worst = worst.max(err);
@@ -368,6 +398,7 @@ struct BoundaryConditions;
 
 impl ModelCheck for BoundaryConditions {
     fn check<M: GeneratedModel<N>, const N: usize>(&self, name: &'static str) {
+        let model = model_file(name);
         let tips = emitted_tips(name);
         assert_eq!(tips.len(), M::MODES, "{name}: one TIP constant per mode");
         // At ζ = 0 every frame lies along x, so column q of J_p is (0, φ_q(l)) as the
@@ -413,7 +444,20 @@ impl ModelCheck for BoundaryConditions {
                     phi(l)
                 );
                 let column = [jp[0][mode_start + mode], jp[1][mode_start + mode]];
-                assert_eq!(column, [0.0, emitted], "{what}: J_p column at ζ = 0");
+                match shape {
+                    // The tip slope turns everything outboard: the payload, Σ outboard lengths
+                    // further along the straight arm, moves by φ(l) + φ′(l)·that distance.
+                    Eigenfunction::Loaded(s) => {
+                        let reach: f64 =
+                            model.links[link.link + 1..].iter().map(|l| l.length).sum();
+                        let want = emitted + s.slope(l) * reach;
+                        assert!(
+                            column[0] == 0.0 && (column[1] - want).abs() <= 1e-12 * want.abs(),
+                            "{what}: J_p column at ζ = 0 is {column:?}, want [0, {want}]"
+                        );
+                    }
+                    _ => assert_eq!(column, [0.0, emitted], "{what}: J_p column at ζ = 0"),
+                }
             }
         }
         eprintln!(
@@ -493,6 +537,17 @@ impl ModelCheck for PeaksMatchADenseScan {
                 for (j, s) in link.shapes.iter().enumerate() {
                     let peak = grid.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
                     let ratio = c2[j] / (s.beta().powi(2) * peak);
+                    // A tip-loaded cantilever's curvature peaks at the root, above β² max|φ|:
+                    // its sampling bound uses the measured max|φ″| (below), at most 4β² max|φ|.
+                    if let Eigenfunction::Loaded(_) = s {
+                        assert!(
+                            (1.0..4.0).contains(&ratio),
+                            "{name}: link {} mode {}: loaded max|φ″| / (β² max|φ|) = {ratio}",
+                            link.link + 1,
+                            j + 1
+                        );
+                        continue;
+                    }
                     assert!(
                         (ratio - 1.0).abs() < 1e-5,
                         "{name}: link {} mode {}: max|φ″| / (β² max|φ|) = {ratio}",
@@ -615,14 +670,25 @@ impl ModelCheck for TipDeflectionIsThePayloadPoint {
         let (base, mode_start) = (M::BASE, M::BASE + M::JOINTS);
         // The frame angle of each link: θ0 (free-floating) plus the joint angles so far.
         let alphas = |zeta: &[f64; N]| -> Vec<f64> {
+            // … and past a tip-tangent link its tip slope Σj φ′j(l) qj.
             let mut alpha = if M::FREE_FLOATING { zeta[2] } else { 0.0 };
             (0..M::JOINTS)
                 .map(|i| {
+                    if i > 0 {
+                        let prev = &links[i - 1];
+                        for (j, shape) in prev.shapes.iter().enumerate() {
+                            if let Eigenfunction::Loaded(s) = shape {
+                                alpha +=
+                                    s.slope(prev.length) * zeta[mode_start + prev.first_mode + j];
+                            }
+                        }
+                    }
                     alpha += zeta[base + i];
                     alpha
                 })
                 .collect()
         };
+
         let tip = |link: &LinkShapes, zeta: &[f64; N]| -> f64 {
             (0..link.shapes.len())
                 .map(|j| {
@@ -630,6 +696,36 @@ impl ModelCheck for TipDeflectionIsThePayloadPoint {
                     M::mode_shape(mode, M::LINK_LENGTHS[link.link]) * zeta[mode_start + mode]
                 })
                 .sum()
+        };
+        // What link i's modes add to r_p: R(αi)(li, wi(li)) − R(ᾱi)(li, 0), ᾱ at q = 0.
+        let offset = |link: &LinkShapes, zeta: &[f64; N]| -> [f64; 2] {
+            let mut rigid = *zeta;
+            rigid[mode_start..].iter_mut().for_each(|q| *q = 0.0);
+            let l = link.length;
+            // Foreshortening pulls the end in by u(l) = −½∫₀ˡ (w′)² dx.
+            let shortening = if link.foreshortening {
+                let w_prime = |x: f64| -> f64 {
+                    (0..link.shapes.len())
+                        .map(|j| {
+                            link.shapes[j].derivative(1, x) * zeta[mode_start + link.first_mode + j]
+                        })
+                        .sum()
+                };
+                let h = l / PANELS as f64;
+                let rule = gauss_legendre(POINTS);
+                -0.5 * (0..PANELS)
+                    .flat_map(|p| {
+                        rule.iter()
+                            .map(move |&(t, w)| ((p as f64 + 0.5 + 0.5 * t) * h, 0.5 * h * w))
+                    })
+                    .map(|(x, w)| w * w_prime(x).powi(2))
+                    .sum::<f64>()
+            } else {
+                0.0
+            };
+            let a = rot(alphas(zeta)[link.link], [l + shortening, tip(link, zeta)]);
+            let b = rot(alphas(&rigid)[link.link], [l, 0.0]);
+            [a[0] - b[0], a[1] - b[1]]
         };
         let moved = |zeta: &[f64; N]| -> [f64; 2] {
             let mut rigid = *zeta;
@@ -647,10 +743,9 @@ impl ModelCheck for TipDeflectionIsThePayloadPoint {
         let mut worst = 0.0f64;
         for _ in 0..50 {
             let (zeta, _) = random_state::<M, N>(&mut r);
-            let alpha = alphas(&zeta);
             let mut want = [0.0; 2];
             for link in &links {
-                let d = rot(alpha[link.link], [0.0, tip(link, &zeta)]);
+                let d = offset(link, &zeta);
                 want = [want[0] + d[0], want[1] + d[1]];
             }
             let got = moved(&zeta);
@@ -663,7 +758,7 @@ impl ModelCheck for TipDeflectionIsThePayloadPoint {
                         alone[mode_start + mode] = 0.0;
                     }
                 }
-                want_alone = rot(alpha[last.link], [0.0, tip(last, &alone)]);
+                want_alone = offset(last, &alone);
             } else {
                 alone[mode_start..].iter_mut().for_each(|q| *q = 0.0);
             }
@@ -681,7 +776,7 @@ impl ModelCheck for TipDeflectionIsThePayloadPoint {
             }
         }
         eprintln!(
-            "{name}: r_p(ζ) − r_p(q = 0) = Σ R(αi)(0, wi(li)) to {worst:.2e} m \
+            "{name}: r_p(ζ) − r_p(q = 0) = Σ R(αi)(li, wi(li)) − R(ᾱi)(li, 0) to {worst:.2e} m \
              (< {POSITION_TOLERANCE:e})"
         );
     }

@@ -30,10 +30,10 @@
 
 use approx::{abs_diff_eq, relative_eq};
 use flexarm::GeneratedModel;
-use flexarm_codegen::model::{BaseKind, Boundary, Model};
+use flexarm_codegen::model::{BaseKind, Boundary, Model, NextFrame};
 use flexarm_tests::{
-    cantilever_root, for_every_model, gauss_legendre, mass_matrix, model_file, random_state, rng,
-    ModelCheck,
+    cantilever_root, for_every_model, gauss_legendre, mass_matrix, model_file, outboard_load,
+    random_state, rng, LoadedCantilever, ModelCheck,
 };
 use std::f64::consts::PI;
 
@@ -107,6 +107,9 @@ enum Shape {
         sigma: f64,
         one_minus_sigma: f64,
     },
+    /// A tip-tangent link's eigenfunction of its cantilever loaded by the rigid outboard chain
+    /// (the fixtures' own 4×4 solution).
+    Loaded(LoadedCantilever),
 }
 
 impl Shape {
@@ -143,12 +146,35 @@ impl Shape {
                 let (s, c) = bx.sin_cos();
                 0.5 * one_minus_sigma * bx.exp() + 0.5 * (1.0 + sigma) * (-bx).exp() - c + sigma * s
             }
+            Shape::Loaded(shape) => shape.value(x),
+        }
+    }
+
+    /// φ′(x).
+    fn slope(self, x: f64) -> f64 {
+        match self {
+            Shape::Pinned { k } => std::f64::consts::SQRT_2 * k * (k * x).cos(),
+            Shape::Cantilever {
+                beta,
+                sigma,
+                one_minus_sigma,
+            } => {
+                let bx = beta * x;
+                let (s, c) = bx.sin_cos();
+                beta * (0.5 * one_minus_sigma * bx.exp() - 0.5 * (1.0 + sigma) * (-bx).exp()
+                    + s
+                    + sigma * c)
+            }
+            Shape::Loaded(shape) => shape.slope(x),
         }
     }
 }
 
 // ---------------------------------------------------------------------------------------
 // The model, read independently of the generator.
+
+/// `(weight, φj′ at the node)` of the rule on [0, x] of one point.
+type InnerRule = Vec<(f64, Vec<f64>)>;
 
 /// One link with its quadrature rule and mode-shape tables.
 struct LinkData {
@@ -160,6 +186,12 @@ struct LinkData {
     phi: Vec<Vec<f64>>,
     /// φj at the end point (zero for pinned-pinned: the next joint is on the chord).
     phi_end: Vec<f64>,
+    /// φj′ at the end point where the next frame turns with the tip slope (tip-tangent),
+    /// zero otherwise.
+    slope_end: Vec<f64>,
+    /// With foreshortening: φj′ at the inner rule's points of [0, x] for each outer point
+    /// (and the end last), `(weight, φ′)` pairs: u(x) = −½∫₀ˣ (w′)² dξ at each state.
+    shortening: Option<Vec<InnerRule>>,
     /// Index of θi in ζ.
     angle: usize,
     /// Index of qi1 in ζ.
@@ -194,9 +226,16 @@ impl Chain {
         let mut links = Vec::new();
         for (i, link) in model.links.iter().enumerate() {
             let l = link.length;
+            let tip_tangent = link.next_frame == NextFrame::TipTangent;
             let shapes: Vec<Shape> = match link.boundary {
                 Boundary::Rigid => Vec::new(),
                 Boundary::PinnedPinned => (1..=link.modes).map(|j| Shape::pinned(j, l)).collect(),
+                Boundary::ClampedFree if tip_tangent => {
+                    let load = outboard_load(model, i);
+                    (1..=link.modes)
+                        .map(|j| Shape::Loaded(LoadedCantilever::new(j, l, link.density, load)))
+                        .collect()
+                }
                 Boundary::ClampedFree => {
                     (1..=link.modes).map(|j| Shape::cantilever(j, l)).collect()
                 }
@@ -217,12 +256,30 @@ impl Chain {
                 Boundary::ClampedFree => shapes.iter().map(|s| s.value(l)).collect(),
                 _ => vec![0.0; shapes.len()],
             };
+            let slope_end = if tip_tangent {
+                shapes.iter().map(|s| s.slope(l)).collect()
+            } else {
+                vec![0.0; shapes.len()]
+            };
+            let inner = |x: f64| -> InnerRule {
+                composite_rule(x)
+                    .into_iter()
+                    .map(|(t, w)| (w, shapes.iter().map(|s| s.slope(t)).collect()))
+                    .collect()
+            };
+            let shortening = link.foreshortening.then(|| {
+                let mut tables: Vec<InnerRule> = rule.iter().map(|&(x, _)| inner(x)).collect();
+                tables.push(inner(l));
+                tables
+            });
             links.push(LinkData {
                 length: l,
                 hub_mass: link.hub_mass,
                 rule,
                 phi,
                 phi_end,
+                slope_end,
+                shortening,
                 angle: first_angle + i,
                 first_mode,
                 modes: shapes.len(),
@@ -261,28 +318,56 @@ impl Chain {
         for link in &self.links {
             // Hub at the root joint p_i.
             parts.push(0.5 * link.hub_mass * norm2(p_dot));
-            // α_i = α_{i−1} + θ_i.
+            // α_i = α_{i−1} + (tip slope of link i−1 if tip-tangent) + θ_i.
             alpha += zeta[link.angle];
             alpha_dot += zeta_dot[link.angle];
             let q = &zeta[link.first_mode..link.first_mode + link.modes];
             let q_dot = &zeta_dot[link.first_mode..link.first_mode + link.modes];
-            // ṙ(x) = ṗ + α̇ J R(α)(x, u) + R(α)(0, u̇).
-            let point_velocity = |x: f64, phi: &[f64]| -> V2 {
-                let u: f64 = phi.iter().zip(q).map(|(f, q)| f * q).sum();
-                let u_dot: f64 = phi.iter().zip(q_dot).map(|(f, q)| f * q).sum();
-                let d = rot(alpha, [x, u]);
+            // Axial shortening u = −½∫₀ˣ (w′)², u̇ = −∫₀ˣ w′ẇ′ at a point's inner rule.
+            let shorten = |table: &[(f64, Vec<f64>)]| -> (f64, f64) {
+                let (mut u, mut u_dot) = (0.0, 0.0);
+                for (w, dphi) in table {
+                    let slope: f64 = dphi.iter().zip(q).map(|(f, q)| f * q).sum();
+                    let rate: f64 = dphi.iter().zip(q_dot).map(|(f, q)| f * q).sum();
+                    u -= 0.5 * w * slope * slope;
+                    u_dot -= w * slope * rate;
+                }
+                (u, u_dot)
+            };
+            // ṙ(x) = ṗ + α̇ J R(α)(x + u, w) + R(α)(u̇, ẇ).
+            let point_velocity = |x: f64, phi: &[f64], axial: (f64, f64)| -> V2 {
+                let w: f64 = phi.iter().zip(q).map(|(f, q)| f * q).sum();
+                let w_dot: f64 = phi.iter().zip(q_dot).map(|(f, q)| f * q).sum();
+                let d = rot(alpha, [x + axial.0, w]);
                 add(
                     add(p_dot, scale(alpha_dot, perp(d))),
-                    rot(alpha, [0.0, u_dot]),
+                    rot(alpha, [axial.1, w_dot]),
                 )
             };
+            let axial = |k: usize| match &link.shortening {
+                Some(tables) => shorten(&tables[k]),
+                None => (0.0, 0.0),
+            };
             let mut beam = 0.0;
-            for (&(x, rho_w), phi) in link.rule.iter().zip(&link.phi) {
-                beam += rho_w * norm2(point_velocity(x, phi));
+            for (k, (&(x, rho_w), phi)) in link.rule.iter().zip(&link.phi).enumerate() {
+                beam += rho_w * norm2(point_velocity(x, phi, axial(k)));
             }
             parts.push(0.5 * beam);
             // Next joint (or payload) at r_i(l_i): its velocity is ṙ_i(l_i).
-            p_dot = point_velocity(link.length, &link.phi_end);
+            p_dot = point_velocity(link.length, &link.phi_end, axial(link.rule.len()));
+            // A tip-tangent link turns the next frame by its tip slope.
+            alpha += link
+                .slope_end
+                .iter()
+                .zip(q)
+                .map(|(f, q)| f * q)
+                .sum::<f64>();
+            alpha_dot += link
+                .slope_end
+                .iter()
+                .zip(q_dot)
+                .map(|(f, q)| f * q)
+                .sum::<f64>();
         }
         (parts.iter().sum(), 0.5 * norm2(p_dot), parts)
     }
@@ -359,6 +444,10 @@ fn energy_matches_quadrature<M: GeneratedModel<N>, const N: usize>(name: &str) {
                     .sum::<f64>()
                     / (rho * l);
                 let expected = if a == b { 1.0 } else { 0.0 };
+                // A loaded cantilever's shapes are orthogonal only with the tip body's terms.
+                if a != b && link.slope_end.iter().any(|&s| s != 0.0) {
+                    continue;
+                }
                 assert!(
                     abs_diff_eq!(ab, expected, epsilon = 1e-13),
                     "{name}: ∫φ{}φ{}/l = {ab}, expected {expected}",

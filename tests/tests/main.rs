@@ -23,6 +23,7 @@ mod modal_analysis;
 mod payload_events;
 mod payload_point;
 mod plant;
+mod real_arm_physics;
 mod registry;
 mod reproducibility;
 mod riccati;

@@ -23,8 +23,11 @@
 
 use flexarm::model::Shape;
 use flexarm::GeneratedModel;
-use flexarm_codegen::model::{BaseKind, Boundary, Model};
-use flexarm_tests::{cantilever_root, for_every_model, model_file, random_state, rng, ModelCheck};
+use flexarm_codegen::model::{BaseKind, Boundary, Model, NextFrame};
+use flexarm_tests::{
+    cantilever_root, for_every_model, gauss_legendre, model_file, outboard_load, random_state, rng,
+    LoadedCantilever, ModelCheck,
+};
 
 /// Random states per model and check.
 const STATES: usize = 50;
@@ -151,6 +154,10 @@ struct Geometry {
     joint_offset: f64,
     /// Per link: length and tip value φj(l) of each mode (zero unless clamped-free).
     links: Vec<(f64, Vec<f64>)>,
+    /// Per link: φj′(l) where the next frame turns with the tip slope (tip-tangent), else 0.
+    slopes: Vec<Vec<f64>>,
+    /// Per link with foreshortening: its clamped-free shapes, for u(l) = −½∫₀ˡ (w′)² dx.
+    shortening: Vec<Option<Vec<LoadedCantilever>>>,
     names: Vec<String>,
 }
 
@@ -163,14 +170,37 @@ impl Geometry {
         }
         names.extend((1..=model.links.len()).map(|i| format!("theta{i}")));
         let mut links = Vec::new();
+        let (mut slopes, mut shortening) = (Vec::new(), Vec::new());
         for (i, link) in model.links.iter().enumerate() {
+            let tip_tangent = link.next_frame == NextFrame::TipTangent;
+            // The fixtures' own loaded cantilever (a zero load is the plain one).
+            let load = if tip_tangent {
+                outboard_load(model, i)
+            } else {
+                (0.0, 0.0, 0.0)
+            };
+            let shapes: Vec<LoadedCantilever> = (1..=link.modes)
+                .filter(|_| link.boundary == Boundary::ClampedFree)
+                .map(|j| LoadedCantilever::new(j, link.length, link.density, load))
+                .collect();
             let tips: Vec<f64> = (1..=link.modes)
                 .map(|j| match link.boundary {
+                    Boundary::ClampedFree if tip_tangent => shapes[j - 1].value(link.length),
                     Boundary::ClampedFree => cantilever_tip(j),
                     // √2 sin(jπ) = 0: the next joint (or the payload) is on the chord.
                     Boundary::PinnedPinned | Boundary::Rigid => 0.0,
                 })
                 .collect();
+            slopes.push(if tip_tangent {
+                shapes.iter().map(|s| s.slope(link.length)).collect()
+            } else {
+                vec![0.0; link.modes]
+            });
+            assert!(
+                !link.foreshortening || link.boundary == Boundary::ClampedFree,
+                "this geometry shortens clamped-free links only"
+            );
+            shortening.push(link.foreshortening.then_some(shapes));
             names.extend((1..=tips.len()).map(|j| format!("q{}{j}", i + 1)));
             links.push((link.length, tips));
         }
@@ -178,6 +208,8 @@ impl Geometry {
             free,
             joint_offset: model.base.joint_offset,
             links,
+            slopes,
+            shortening,
             names,
         }
     }
@@ -200,17 +232,37 @@ impl Geometry {
             ([self.joint_offset, 0.0], 0.0, 0)
         };
         let mut mode = next + self.links.len();
-        for (length, tips) in &self.links {
+        for (i, (length, tips)) in self.links.iter().enumerate() {
             alpha += zeta[next];
             next += 1;
-            let deflection: f64 = tips
-                .iter()
-                .enumerate()
-                .map(|(j, t)| t * zeta[mode + j])
-                .sum();
+            let q = &zeta[mode..mode + tips.len()];
+            let deflection: f64 = tips.iter().zip(q).map(|(t, q)| t * q).sum();
+            // u(l) = −½∫₀ˡ (w′)² dx by a 16-point rule on 8 panels.
+            let shortening = match &self.shortening[i] {
+                Some(shapes) => {
+                    let h = length / 8.0;
+                    let mut u = 0.0;
+                    for p in 0..8 {
+                        for &(t, w) in &gauss_legendre(16) {
+                            let x = (p as f64 + 0.5 + 0.5 * t) * h;
+                            let slope: f64 =
+                                shapes.iter().zip(q).map(|(s, q)| s.slope(x) * q).sum();
+                            u -= 0.25 * h * w * slope * slope;
+                        }
+                    }
+                    u
+                }
+                None => 0.0,
+            };
             mode += tips.len();
-            let d = rot(alpha, [*length, deflection]);
+            let d = rot(alpha, [*length + shortening, deflection]);
             p = [p[0] + d[0], p[1] + d[1]];
+            // A tip-tangent link turns the next frame by its tip slope.
+            alpha += self.slopes[i]
+                .iter()
+                .zip(q)
+                .map(|(s, q)| s * q)
+                .sum::<f64>();
         }
         p
     }
@@ -222,7 +274,10 @@ impl ModelCheck for PositionIsTheGeometry {
     fn check<M: GeneratedModel<N>, const N: usize>(&self, name: &'static str) {
         let g = Geometry::new(&model_file(name));
         assert_eq!(g.names, M::COORDINATES, "{name}: coordinate layout");
-        for (length, tips) in &g.links {
+        for ((length, tips), slopes) in g.links.iter().zip(&g.slopes) {
+            if slopes.iter().any(|&s| s != 0.0) {
+                continue;
+            }
             for (j, t) in tips.iter().enumerate() {
                 // The tip value of a clamped-free mode is ±2 (docs/model.md §1.4).
                 assert!(

@@ -1,5 +1,6 @@
 //! `regenerate`: model files → generated crates, or a check that the checked-in ones are fresh.
 
+use flexarm_codegen::mode_convergence::{REFERENCE_MODES, TOLERANCE};
 use flexarm_input::unusable_out_dir;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -90,6 +91,32 @@ pub fn run(opts: &Options) -> ExitCode {
                 c.trig,
                 c.total()
             );
+        }
+        let rows = m.convergence.rows();
+        if !rows.is_empty() {
+            say!(
+                "  modes at θ = 0 (rad/s, {:.1} ms): this file's vs {} per flexible link",
+                m.convergence_elapsed.as_secs_f64() * 1e3,
+                REFERENCE_MODES
+            );
+            for (kind, k, w, r, rel) in &rows {
+                say!(
+                    "    joints {kind} {:>2}: {w:>12.4} vs {r:>12.4} ({:+.1} %)",
+                    k + 1,
+                    100.0 * rel
+                );
+            }
+        }
+        for (kind, k, w, r, rel) in rows {
+            if rel.abs() > TOLERANCE {
+                eprintln!(
+                    "warning: {}: joints-{kind} mode {} is {:+.1} % off its value with {REFERENCE_MODES} modes per flexible link ({w:.4} vs {r:.4} rad/s, more than {:.0} %): raise `modes` on its links",
+                    m.source,
+                    k + 1,
+                    100.0 * rel,
+                    100.0 * TOLERANCE
+                );
+            }
         }
     }
     if opts.check {

@@ -542,6 +542,44 @@ fn rigidity_on_a_rigid_link() {
 }
 
 #[test]
+fn next_frame_on_the_last_link() {
+    model_row(
+        "next_frame_on_the_last_link",
+        &with("modes = 2\n", "modes = 2\nnext_frame = \"undeflected\"\n"),
+        &[
+            "links[0].next_frame",
+            "the last link has no next joint; remove it",
+        ],
+    );
+}
+
+#[test]
+fn tip_tangent_on_a_pinned_link() {
+    let text = with("modes = 2\n", "modes = 2\nnext_frame = \"tip-tangent\"\n")
+        + "\n[[links]]\nlength = 1.0\ndensity = 1.0\nboundary = \"rigid\"\n";
+    model_row(
+        "tip_tangent_on_a_pinned_link",
+        &text,
+        &[
+            "links[0].next_frame",
+            "\"tip-tangent\" needs a clamped-free link",
+        ],
+    );
+}
+
+#[test]
+fn foreshortening_without_modes() {
+    model_row(
+        "foreshortening_without_modes",
+        &with("modes = 2\n", "modes = 0\nforeshortening = true\n"),
+        &[
+            "links[0].foreshortening",
+            "needs a flexible link with modes",
+        ],
+    );
+}
+
+#[test]
 fn mass_on_a_fixed_base() {
     model_row(
         "mass_on_a_fixed_base",

@@ -11,5 +11,8 @@
 // Formatted by prettyplease at generation time, not by rustfmt.
 #[rustfmt::skip]
 mod dynamics;
+#[rustfmt::skip]
+mod mode_convergence;
 
 pub use dynamics::*;
+pub use mode_convergence::*;

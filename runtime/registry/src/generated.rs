@@ -9,6 +9,7 @@ flexarm::register_models! {
     Shen2023 => flexarm_model_shen2023, "shen2023";
     Shen2023Ei10 => flexarm_model_shen2023_ei10, "shen2023_ei10";
     Shen2023Ei100 => flexarm_model_shen2023_ei100, "shen2023_ei100";
+    TipMount => flexarm_model_tip_mount, "tip_mount";
 }
 
 /// Calls `$mac!(Type, "name")` once for every registered model, in name order.
@@ -23,5 +24,6 @@ macro_rules! for_each_model {
         $mac!($crate::Shen2023, "shen2023");
         $mac!($crate::Shen2023Ei10, "shen2023_ei10");
         $mac!($crate::Shen2023Ei100, "shen2023_ei100");
+        $mac!($crate::TipMount, "tip_mount");
     };
 }

@@ -1,0 +1,12 @@
+//! How many modes are enough (docs/model.md §1.8): frequencies at θ = 0, q = 0, no payload. Generated from models/one_link.toml; do not edit.
+use crate::MODES;
+/// Modes per flexible link of the reference the frequencies below are compared with.
+pub const REFERENCE_MODES_PER_LINK: usize = 6;
+/// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
+pub const HELD_FREQUENCIES: [f64; MODES] = [10.7325721588, 55.4098607414];
+/// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+pub const HELD_FREQUENCIES_REFERENCE: [f64; MODES] = [10.7324002642, 55.4040058906];
+/// Joints-free flexible frequencies (rad/s), ascending, with this model's modes.
+pub const FREE_FREQUENCIES: [f64; MODES] = [38.1299608571, 181.575712575];
+/// The lowest [`MODES`] joints-free frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+pub const FREE_FREQUENCIES_REFERENCE: [f64; MODES] = [38.0939492883, 122.171509971];

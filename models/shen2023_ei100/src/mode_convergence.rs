@@ -1,0 +1,32 @@
+//! How many modes are enough (docs/model.md §1.8): frequencies at θ = 0, q = 0, no payload. Generated from models/shen2023_ei100.toml; do not edit.
+use crate::MODES;
+/// Modes per flexible link of the reference the frequencies below are compared with.
+pub const REFERENCE_MODES_PER_LINK: usize = 6;
+/// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
+pub const HELD_FREQUENCIES: [f64; MODES] = [
+    41.5434060133,
+    105.780302812,
+    238.950225602,
+    351.885489951,
+];
+/// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+pub const HELD_FREQUENCIES_REFERENCE: [f64; MODES] = [
+    41.5425942179,
+    105.748776825,
+    238.816997457,
+    351.808155947,
+];
+/// Joints-free flexible frequencies (rad/s), ascending, with this model's modes.
+pub const FREE_FREQUENCIES: [f64; MODES] = [
+    106.398236012,
+    168.813453075,
+    374.654898383,
+    788.738994681,
+];
+/// The lowest [`MODES`] joints-free frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
+pub const FREE_FREQUENCIES_REFERENCE: [f64; MODES] = [
+    106.361073562,
+    168.693104554,
+    374.001556484,
+    525.84833341,
+];
