@@ -11,7 +11,8 @@
 //! Δx/2 of a station; by Taylor's theorem about x* that station is short of the peak by at
 //! most max|w″|·Δx²/8. Each retained shape has max|φ″| = β² max|φ| (pinned-pinned:
 //! √2β² sin βx; clamped-free: φ″/β² is the mirrored cantilever mode, whose largest value is
-//! its free-end value 2 = |φ(l)|), so
+//! its free-end value 2 = |φ(l)|; a tip-loaded shape of a tip-tangent link, docs/model.md
+//! §1.8, has max|φ″| between 1 and 4 times β² max|φ|, which scales its bound alike), so
 //!
 //! ```text
 //! |w_peak| − |w_best station| ≤ (β_max Δx)²/8 · Σⱼ |qⱼ| max|φⱼ|,
