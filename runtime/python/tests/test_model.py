@@ -220,7 +220,16 @@ def test_mode_shapes_meet_their_boundary_conditions_and_are_orthogonal(root):
             x = 0.5 * length * (nodes + 1)
             phi = np.array([model.mode_shape(first + j, x) for j in range(modes)])
             gram = (phi * weights) @ phi.T * (0.5 * length)
-            assert np.allclose(gram, length * np.eye(modes), atol=1e-10 * length), (name, link)
+            # A tip-tangent clamped-free link (the default with a successor) carries the
+            # tip-loaded cantilever's shapes, orthogonal only with the tip body's terms
+            # (docs/model.md §1.8): there ∫φᵢ² = l alone holds.
+            loaded = (
+                boundary == "clamped-free"
+                and link + 1 < len(links)
+                and links[link].get("next_frame", "tip-tangent") == "tip-tangent"
+            )
+            want = np.diag(np.diag(gram)) if loaded else gram
+            assert np.allclose(want, length * np.eye(modes), atol=1e-10 * length), (name, link)
             h = 1e-4 * length
             for j in range(first, first + modes):
                 at = lambda p: float(model.mode_shape(j, p))
