@@ -237,7 +237,7 @@ impl Dynamics {
                 });
             }
             // Foreshortening: u(x) = −½ Σjk qj qk Gjk(x), each unordered pair once.
-            let shortening: Vec<(ExprId, f64)> = match &lm.shortening {
+            let shortening: Vec<ExprId> = match &lm.shortening {
                 None => Vec::new(),
                 Some(sh) => sh
                     .pairs
@@ -245,11 +245,11 @@ impl Dynamics {
                     .map(|&(j, k)| {
                         let c = if j == k { -0.5 } else { -1.0 };
                         let qq = s.mul2(q[j], q[k]);
-                        (s.scale(c, qq), c)
+                        s.scale(c, qq)
                     })
                     .collect(),
             };
-            for (p, &(u, _)) in shortening.iter().enumerate() {
+            for (p, &u) in shortening.iter().enumerate() {
                 field.push(Term {
                     frame,
                     shape: Shape::Short(p),
@@ -263,7 +263,7 @@ impl Dynamics {
             });
             let mut end: Vec<(ExprId, f64)> = vec![(s.num(1.0), link.length)];
             if let Some(sh) = &lm.shortening {
-                end.extend(shortening.iter().zip(&sh.end).map(|(&(u, _), &g)| (u, g)));
+                end.extend(shortening.iter().zip(&sh.end).map(|(&u, &g)| (u, g)));
             }
             let l = s.linear(&end);
             let tip: Vec<(ExprId, f64)> = q

@@ -100,9 +100,15 @@ pub fn generate_crate(model: &Model, dynamics: &Dynamics, source: &str) -> Gener
         .map(|&i| names[i].clone())
         .collect();
     let angle_list = angle_names.join(", ");
-    let trig_doc = format!(
-        " Sines and cosines of the joint angles {angle_list}, the only transcendental inputs."
-    );
+    let trig_doc = if dynamics.tip_slopes.is_empty() {
+        format!(
+            " Sines and cosines of the joint angles {angle_list}, the only transcendental inputs."
+        )
+    } else {
+        format!(
+            " Sines and cosines of the joint angles {angle_list} and of the tip slopes of [`TIP_SLOPE_LINKS`], the only transcendental inputs."
+        )
+    };
     let slopes = &dynamics.tip_slopes;
     let trig_new = {
         let lines = dynamics.angle_indices.iter().enumerate().map(|(k, &i)| {

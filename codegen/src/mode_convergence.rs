@@ -40,7 +40,7 @@ impl Convergence {
         let file = frequencies(model, |l| l.modes);
         let mut reference = frequencies(model, |l| match l.boundary {
             Boundary::Rigid => 0,
-            _ => REFERENCE_MODES.max(l.modes),
+            _ => REFERENCE_MODES,
         });
         reference.held.truncate(file.held.len());
         reference.free.truncate(file.free.len());
@@ -162,7 +162,10 @@ pub fn straight_mass_matrix(
         }
     };
     if let BaseKind::FreeFloating { mass, .. } = model.base.kind {
-        add_point(mass, &column_base(n));
+        // The base's centre of mass moves with y0 alone (θ0 turns about it).
+        let mut c = vec![0.0; n];
+        c[1] = 1.0;
+        add_point(mass, &c);
     }
     let quad = GaussLegendre::new(24);
     for (i, link) in links.iter().enumerate() {
@@ -183,13 +186,6 @@ pub fn straight_mass_matrix(
         m[(2, 2)] += inertia;
     }
     m
-}
-
-/// The base's own transverse column: y0 and θ0 at the centre of mass.
-fn column_base(n: usize) -> Vec<f64> {
-    let mut c = vec![0.0; n];
-    c[1] = 1.0;
-    c
 }
 
 /// `A_kk − A_ke A_ee⁻¹ A_ek` over the index ranges `eliminate` and `keep`.

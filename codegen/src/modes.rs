@@ -130,11 +130,6 @@ impl LinkModes {
     /// The modes of every link of a chain: a tip-tangent clamped-free link carries the
     /// eigenfunctions of its cantilever loaded by the outboard chain ([`TipLoad::outboard`]).
     pub fn chain(links: &[Link]) -> Vec<LinkModes> {
-        Self::chain_with(links, |link| link.modes)
-    }
-
-    /// As [`LinkModes::chain`], with `modes(link)` modes on each flexible link.
-    pub fn chain_with(links: &[Link], modes: impl Fn(&Link) -> usize) -> Vec<LinkModes> {
         links
             .iter()
             .enumerate()
@@ -142,14 +137,9 @@ impl LinkModes {
                 let loaded = link.boundary == Boundary::ClampedFree
                     && link.next_frame == NextFrame::TipTangent;
                 let load = loaded.then(|| TipLoad::outboard(links, i));
-                LinkModes::with(link, modes(link), load)
+                LinkModes::with(link, link.modes, load)
             })
             .collect()
-    }
-
-    /// Computes the modes of a link on its own (no tip load).
-    pub fn new(link: &Link) -> LinkModes {
-        LinkModes::with(link, link.modes, None)
     }
 
     /// `n` modes of a link, eigenfunctions of its beam with `load` at a clamped-free tip.
@@ -236,32 +226,25 @@ impl LinkModes {
                 }
             })
             .collect::<Vec<Mode>>();
-        let gram = (0..n)
-            .map(|a| {
-                (0..n)
-                    .map(|b| match load {
-                        None if a == b => l,
-                        None => 0.0,
-                        Some(_) => {
-                            let shape = |k: usize, x: f64| {
-                                let m = &modes[k];
-                                let oms = m.one_minus_sigma;
-                                m.amplitude * shape_terms(link.boundary, m.beta, m.sigma, oms, x).0
-                            };
-                            quad.integrate(0.0, l, 32, |x| shape(a, x) * shape(b, x))
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
         let mut lm = LinkModes {
             boundary: link.boundary,
             length: l,
             load,
             modes,
-            gram,
+            gram: Vec::new(),
             shortening: None,
         };
+        lm.gram = (0..n)
+            .map(|a| {
+                (0..n)
+                    .map(|b| match load {
+                        None if a == b => l,
+                        None => 0.0,
+                        Some(_) => quad.integrate(0.0, l, 32, |x| lm.shape(a, x) * lm.shape(b, x)),
+                    })
+                    .collect()
+            })
+            .collect();
         if link.foreshortening && n > 0 {
             lm.shortening = Some(lm.shortening_integrals());
         }
@@ -278,12 +261,7 @@ impl LinkModes {
         self.terms(j, x).1
     }
 
-    /// `φj″(x)` for mode index `j` (0-based).
-    pub fn curvature(&self, j: usize, x: f64) -> f64 {
-        self.terms(j, x).2
-    }
-
-    fn terms(&self, j: usize, x: f64) -> (f64, f64, f64) {
+    fn terms(&self, j: usize, x: f64) -> (f64, f64) {
         let m = &self.modes[j];
         let oms = shape_oms(
             self.boundary,
@@ -292,13 +270,12 @@ impl LinkModes {
             self.length,
             m.one_minus_sigma,
         );
-        let (a, b, c) = shape_terms(self.boundary, m.beta, m.sigma, oms, x);
-        (m.amplitude * a, m.amplitude * b, m.amplitude * c)
+        let (a, b) = shape_terms(self.boundary, m.beta, m.sigma, oms, x);
+        (m.amplitude * a, m.amplitude * b)
     }
 
     /// `Gjk(x) = ∫₀ˣ φj′ φk′ dξ` for every pair, by Gauss–Legendre on [0, x].
-    fn shortening_at(&self, pairs: &[(usize, usize)], x: f64) -> Vec<f64> {
-        let quad = GaussLegendre::new(24);
+    fn shortening_at(&self, quad: &GaussLegendre, pairs: &[(usize, usize)], x: f64) -> Vec<f64> {
         pairs
             .iter()
             .map(|&(j, k)| quad.integrate(0.0, x, 8, |t| self.slope(j, t) * self.slope(k, t)))
@@ -315,13 +292,13 @@ impl LinkModes {
         let nodes = quad.composite_nodes(0.0, l, 32);
         let table: Vec<(f64, f64, Vec<f64>)> = nodes
             .iter()
-            .map(|&(x, w)| (x, w, self.shortening_at(&pairs, x)))
+            .map(|&(x, w)| (x, w, self.shortening_at(&quad, &pairs, x)))
             .collect();
         let sum = |f: &dyn Fn(f64, &[f64]) -> f64| -> f64 {
             table.iter().map(|(x, w, g)| w * f(*x, g)).sum()
         };
         Shortening {
-            end: self.shortening_at(&pairs, l),
+            end: self.shortening_at(&quad, &pairs, l),
             integral: (0..np).map(|p| sum(&|_, g| g[p])).collect(),
             first_moment: (0..np).map(|p| sum(&|x, g| x * g[p])).collect(),
             with_mode: (0..n)
@@ -435,25 +412,24 @@ fn shape_oms(boundary: Boundary, loaded: bool, beta: f64, l: f64, oms: f64) -> f
     }
 }
 
-/// `(ψ, ψ′, ψ″)` at x of the unscaled shape: √2 sin βx, or cosh βx − cos βx − σ(sinh βx − sin βx)
+/// `(ψ, ψ′)` at x of the unscaled shape: √2 sin βx, or cosh βx − cos βx − σ(sinh βx − sin βx)
 /// as ½(1−σ)e^{βx} + ½(1+σ)e^{−βx} − cos βx + σ sin βx, free of overflow and cancellation.
-fn shape_terms(boundary: Boundary, beta: f64, sigma: f64, oms: f64, x: f64) -> (f64, f64, f64) {
+fn shape_terms(boundary: Boundary, beta: f64, sigma: f64, oms: f64, x: f64) -> (f64, f64) {
     let bx = beta * x;
     let (s, c) = bx.sin_cos();
     match boundary {
         Boundary::PinnedPinned => {
             let r2 = std::f64::consts::SQRT_2;
-            (r2 * s, r2 * beta * c, -r2 * beta * beta * s)
+            (r2 * s, r2 * beta * c)
         }
         Boundary::ClampedFree => {
             let (grow, decay) = (0.5 * oms * bx.exp(), 0.5 * (1.0 + sigma) * (-bx).exp());
             (
                 grow + decay - c + sigma * s,
                 beta * (grow - decay + s + sigma * c),
-                beta * beta * (grow + decay + c - sigma * s),
             )
         }
-        Boundary::Rigid => (0.0, 0.0, 0.0),
+        Boundary::Rigid => (0.0, 0.0),
     }
 }
 
@@ -488,7 +464,7 @@ mod tests {
     fn shapes_are_orthonormal_to_length() {
         let quad = GaussLegendre::new(24);
         for b in [Boundary::PinnedPinned, Boundary::ClampedFree] {
-            let lm = LinkModes::new(&link(b, 6));
+            let lm = LinkModes::with(&link(b, 6), 6, None);
             for i in 0..6 {
                 for j in 0..6 {
                     let g = quad.integrate(0.0, 2.5, 32, |x| lm.shape(i, x) * lm.shape(j, x));
@@ -501,7 +477,7 @@ mod tests {
 
     #[test]
     fn closed_forms() {
-        let lm = LinkModes::new(&link(Boundary::PinnedPinned, 3));
+        let lm = LinkModes::with(&link(Boundary::PinnedPinned, 3), 3, None);
         let l: f64 = 2.5;
         for (j, m) in lm.modes.iter().enumerate() {
             assert_eq!((m.sigma, m.one_minus_sigma), (0.0, 1.0));
@@ -515,7 +491,7 @@ mod tests {
             let q_mom = quad.integrate(0.0, l, 32, |x| x * lm.shape(j, x));
             assert!((m.integral - q_int).abs() < 1e-14 && (m.first_moment - q_mom).abs() < 1e-13);
         }
-        let cf = LinkModes::new(&link(Boundary::ClampedFree, 6));
+        let cf = LinkModes::with(&link(Boundary::ClampedFree, 6), 6, None);
         for m in &cf.modes {
             assert!(
                 (m.tip.abs() - 2.0).abs() < 1e-12,

@@ -254,6 +254,10 @@ impl LoadedCantilever {
         let (mut lo, mut found) = (0.01, 0);
         let lam = loop {
             let hi = lo + 0.01;
+            assert!(
+                hi < 4.0 * j as f64 + 8.0,
+                "no root {j} of the loaded cantilever below βl = {hi}"
+            );
             if (det(lo) > 0.0) != (det(hi) > 0.0) {
                 found += 1;
                 if found == j {

@@ -81,7 +81,7 @@ pub const TIP_SLOPES: usize = 1;
 /// The link (1-based) of each tip slope of [`Trig`].
 pub const TIP_SLOPE_LINKS: [usize; TIP_SLOPES] = [1];
 
-/// Sines and cosines of the joint angles theta0, theta1, theta2, the only transcendental inputs.
+/// Sines and cosines of the joint angles theta0, theta1, theta2 and of the tip slopes of [`TIP_SLOPE_LINKS`], the only transcendental inputs.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Trig {
     /// Sines, in [`ANGLE_INDICES`] order.
