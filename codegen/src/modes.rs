@@ -12,10 +12,16 @@ pub fn cantilever_eigenvalue(j: usize) -> f64 {
     assert!(j >= 1);
     let centre = (2 * j - 1) as f64 * std::f64::consts::FRAC_PI_2;
     let f = |x: f64| x.cos() + 1.0 / x.cosh();
-    let (mut lo, mut hi) = (
+    bisect(
+        f,
         centre - std::f64::consts::FRAC_PI_4,
         centre + std::f64::consts::FRAC_PI_4,
-    );
+    )
+}
+
+/// The root of `f` in [lo, hi], where it changes sign, to the last bit: bisection until the
+/// ends are adjacent floats, then the end with the smaller residual.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
     let flo = f(lo);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
@@ -28,7 +34,6 @@ pub fn cantilever_eigenvalue(j: usize) -> f64 {
             hi = mid;
         }
     }
-    // Both ends now bracket the root within one ulp; pick the one with the smaller residual.
     if f(lo).abs() <= f(hi).abs() {
         lo
     } else {
@@ -363,19 +368,7 @@ pub fn loaded_cantilever_roots(
         let hi = lo + step;
         let f_hi = det(hi);
         if f_lo == 0.0 || (f_lo > 0.0) != (f_hi > 0.0) {
-            let (mut a, mut b, fa) = (lo, hi, f_lo);
-            for _ in 0..200 {
-                let mid = 0.5 * (a + b);
-                if mid <= a || mid >= b {
-                    break;
-                }
-                if (det(mid) > 0.0) == (fa > 0.0) {
-                    a = mid;
-                } else {
-                    b = mid;
-                }
-            }
-            let lam = if det(a).abs() <= det(b).abs() { a } else { b };
+            let lam = bisect(det, lo, hi);
             let ((a1, b1, d1), (a2, b2, d2)) = rows(lam);
             // σ = A/B from the better-conditioned row; 1 − σ = (B − A)/B with B unscaled.
             let scale = lam.exp();
