@@ -1173,6 +1173,7 @@ pub fn mode_convergence_file(c: &crate::mode_convergence::Convergence, source: &
     let (held, free) = (list(&c.model.held), list(&c.model.free));
     let (held_ref, free_ref) = (list(&c.reference.held), list(&c.reference.free));
     let reference = lit(crate::mode_convergence::REFERENCE_MODES);
+    let tolerance = float(crate::mode_convergence::TOLERANCE);
     let doc = format!(
         " How many modes are enough (docs/model.md §1.8): frequencies at θ = 0, q = 0, no payload. Generated from {source}; do not edit."
     );
@@ -1183,6 +1184,8 @@ pub fn mode_convergence_file(c: &crate::mode_convergence::Convergence, source: &
 
         /// Modes per flexible link of the reference the frequencies below are compared with.
         pub const REFERENCE_MODES_PER_LINK: usize = #reference;
+        /// Relative difference from the reference above which a frequency counts as unconverged (`cargo xtask regenerate` warns at it).
+        pub const CONVERGENCE_TOLERANCE: f64 = #tolerance;
         /// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
         pub const HELD_FREQUENCIES: [f64; MODES] = #held;
         /// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.

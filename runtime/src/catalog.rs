@@ -5,9 +5,14 @@
 
 use crate::control::design::Designer;
 use crate::dynamics::batch::BatchDynamics;
+use crate::dynamics::modal_analysis::{ModalError, ModeReport};
 use crate::model::evaluation::{EvalError, Evaluation};
+use crate::model::mode_convergence::ModeConvergence;
 use crate::model::Shape;
 use crate::sim::engine::{Outcome, Progress, RunConfig, SimError};
+
+/// Held-joint and free mode reports, in that order.
+pub type ModeReports = (Vec<ModeReport>, Vec<ModeReport>);
 
 /// A registered model behind a pointer: what the CLI and other by-name users need, with the
 /// dimensions fixed inside by [`generated_model!`](crate::generated_model).
@@ -31,6 +36,11 @@ pub trait AnyModel: Designer + BatchDynamics + Sync {
         zeta_dot: &[f64],
         payload: Option<f64>,
     ) -> Result<Evaluation, EvalError>;
+    /// Held-joint and free modes (held first) at joint angles `theta`, q = 0 and payload
+    /// mass `payload` (docs/model.md §3.6).
+    fn modes(&self, theta: &[f64], payload: f64) -> Result<ModeReports, ModalError>;
+    /// Its frequencies at θ = 0 against a reference with more modes (docs/model.md §1.8).
+    fn mode_convergence(&self) -> ModeConvergence;
     /// Runs a configuration (open or closed loop) on the full plant.
     fn run(&self, config: &RunConfig, progress: Progress) -> Result<Outcome, SimError>;
 }
@@ -59,6 +69,15 @@ macro_rules! generated_model {
             const LINK_LENGTHS: &'static [f64] = &$krate::LINK_LENGTHS;
             const MODE_LINK: &'static [usize] = &$krate::MODE_LINK;
             const MAX_PAYLOAD: f64 = $krate::MAX_PAYLOAD;
+            const MODE_CONVERGENCE: $crate::model::mode_convergence::ModeConvergence =
+                $crate::model::mode_convergence::ModeConvergence {
+                    reference_modes_per_link: $krate::REFERENCE_MODES_PER_LINK,
+                    tolerance: $krate::CONVERGENCE_TOLERANCE,
+                    held: &$krate::HELD_FREQUENCIES,
+                    held_reference: &$krate::HELD_FREQUENCIES_REFERENCE,
+                    free: &$krate::FREE_FREQUENCIES,
+                    free_reference: &$krate::FREE_FREQUENCIES_REFERENCE,
+                };
             type Trig = $krate::Trig;
 
             #[inline]
@@ -248,6 +267,25 @@ macro_rules! generated_model {
             ) -> Result<$crate::model::evaluation::Evaluation, $crate::model::evaluation::EvalError>
             {
                 $crate::model::evaluation::evaluate::<$ty, { $krate::DOF }>(zeta, zeta_dot, payload)
+            }
+            fn modes(
+                &self,
+                theta: &[f64],
+                payload: f64,
+            ) -> Result<$crate::catalog::ModeReports, $crate::dynamics::modal_analysis::ModalError>
+            {
+                let model = $crate::dynamics::joint_space::JointSpaceModel::<
+                    $ty,
+                    { $krate::DOF },
+                    { $krate::JOINTS + $krate::MODES },
+                    { $krate::JOINTS },
+                    { $krate::MODES },
+                >::new(payload);
+                let mut ws = $crate::dynamics::joint_space::JointSpaceWorkspace::default();
+                model.modal_report(&mut ws, theta)
+            }
+            fn mode_convergence(&self) -> $crate::model::mode_convergence::ModeConvergence {
+                <$ty as $crate::model::GeneratedModel<{ $krate::DOF }>>::MODE_CONVERGENCE
             }
             fn run(
                 &self,

@@ -146,6 +146,38 @@ fn the_design_follows_its_rules() {
     );
 }
 
+/// The design records how converged the frequencies it used are, from the generated crate's
+/// constants: on the stiff arm the highest free mode (which bounds the control rate) is the
+/// 4th, unconverged with 2 modes per link.
+#[test]
+fn the_design_records_whether_its_frequencies_are_converged() {
+    use flexarm_registry::flexarm_model_shen2023_ei100 as stiff;
+    let request = DesignRequest {
+        nominal_payload: 1.0,
+        path: &Path::Paper,
+        joints: 2,
+        duration: 10.0,
+        period: 1e-3,
+    };
+    let c = Shen2023Ei100
+        .design(&request)
+        .expect("design")
+        .mode_convergence;
+    assert_eq!(c.first_held.frequency, stiff::HELD_FREQUENCIES[0]);
+    assert_eq!(c.first_held.reference, stiff::HELD_FREQUENCIES_REFERENCE[0]);
+    let (held, free) = (c.highest_held, c.highest_free);
+    assert_eq!((held.mode, free.mode), (stiff::MODES, stiff::MODES));
+    assert_eq!(free.frequency, stiff::FREE_FREQUENCIES[stiff::MODES - 1]);
+    assert_eq!(
+        free.reference,
+        stiff::FREE_FREQUENCIES_REFERENCE[stiff::MODES - 1]
+    );
+    assert!(c.first_held.within(c.tolerance) && held.within(c.tolerance));
+    assert!(!free.within(c.tolerance) && !c.converged);
+    let w = c.warning.clone().expect("a warning");
+    assert!(w.contains("joints-free mode 4"), "{w}");
+}
+
 /// summary.json's vibration figures against the trajectory's columns: the peak deflection is
 /// at least every output row's |w|, the ratio is that over the link length, and the validity
 /// flag follows the limit; the improved profile's arm bends past it, the EI × 100 arm does not.

@@ -2,6 +2,8 @@
 use crate::MODES;
 /// Modes per flexible link of the reference the frequencies below are compared with.
 pub const REFERENCE_MODES_PER_LINK: usize = 6;
+/// Relative difference from the reference above which a frequency counts as unconverged (`cargo xtask regenerate` warns at it).
+pub const CONVERGENCE_TOLERANCE: f64 = 0.05;
 /// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
 pub const HELD_FREQUENCIES: [f64; MODES] = [
     4.15434060133,

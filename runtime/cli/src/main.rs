@@ -11,6 +11,7 @@ use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
 use flexarm::sim::engine::SimError;
 use flexarm::sim::output::write_outputs;
+use flexarm_cli::modes::ModesError;
 use flexarm_cli::reproduce::{self, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;
@@ -59,6 +60,28 @@ enum Command {
         /// Payload mass (kg): also print M = M0 + m·Cm and H = H0 + m·CH.
         #[arg(long, allow_hyphen_values = true, value_parser = number)]
         payload: Option<f64>,
+    },
+    /// Print a model's joints-held and joints-free modes at one configuration (q = 0): their
+    /// frequencies, each link's share of their strain energy, and the mode-count convergence
+    /// check at θ = 0 (docs/model.md §1.8).
+    Modes {
+        /// A registered model (models/*.toml, registered by `cargo xtask regenerate`).
+        #[arg(long, help = model_help())]
+        model: String,
+        /// Joint angles θ (rad), comma-separated, joint 1 first [default: all 0].
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            value_parser = number
+        )]
+        theta: Option<Vec<f64>>,
+        /// Payload mass (kg) at the payload point.
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true, value_parser = number)]
+        payload: f64,
+        /// Print the report as JSON (every mode's shape and joint motion included).
+        #[arg(long)]
+        json: bool,
     },
     /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved,
     /// scenarios/capture): per-run outputs, DIR/summary.json and DIR/report.md.
@@ -160,7 +183,7 @@ fn bad_argument(arg: &str, value: &Path, why: &str, allowed: &str) -> ExitCode {
 /// clap's error (usage, unknown argument, invalid value) as one line: what is wrong, its
 /// tips and the usage of the command concerned.
 fn one_line_usage_error(e: &clap::Error) -> String {
-    let allowed = "allowed commands: eval, reproduce, simulate, sweep (flexarm --help)";
+    let allowed = "allowed commands: eval, modes, reproduce, simulate, sweep (flexarm --help)";
     if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
         // A bare `flexarm`: clap would print the whole help.
         return format!("no command given; {allowed}");
@@ -195,7 +218,7 @@ fn one_line_usage_error(e: &clap::Error) -> String {
     // The command, when the first argument names one (there are no global options).
     let named = std::env::args()
         .nth(1)
-        .filter(|a| ["eval", "reproduce", "simulate", "sweep"].contains(&a.as_str()));
+        .filter(|a| ["eval", "modes", "reproduce", "simulate", "sweep"].contains(&a.as_str()));
     match (e.kind(), named, usage) {
         (ErrorKind::InvalidSubcommand | ErrorKind::MissingSubcommand, _, _) => {
             format!("{message}; {allowed}")
@@ -218,7 +241,7 @@ fn one_line_usage_error(e: &clap::Error) -> String {
             }
         }
         _ => {
-            format!("{message}; usage: flexarm eval|reproduce|simulate|sweep ... (flexarm --help)")
+            format!("{message}; usage: flexarm eval|modes|reproduce|simulate|sweep ... (flexarm --help)")
         }
     }
 }
@@ -290,6 +313,13 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         s.evaluations,
         out.display()
     );
+    if let Some(w) = s
+        .design
+        .as_ref()
+        .and_then(|d| d.mode_convergence.warning.as_ref())
+    {
+        eprintln!("warning: {}: {w}", path.display());
+    }
     if let Some(v) = s.vibration.as_ref().filter(|v| !v.valid) {
         let worst = v.peak_deflection_ratio.iter().copied().fold(0.0, f64::max);
         eprintln!(
@@ -467,6 +497,12 @@ fn main() -> ExitCode {
             scenarios,
             duration,
         } => reproduce(&scenarios, &out, duration),
+        Command::Modes {
+            model,
+            theta,
+            payload,
+            json,
+        } => modes(&model, theta.as_deref(), payload, json),
         Command::Eval {
             model,
             zeta,
@@ -513,6 +549,59 @@ fn main() -> ExitCode {
             }
         }
     }
+}
+
+fn modes(model: &str, theta: Option<&[f64]>, payload: f64, json: bool) -> ExitCode {
+    let model = match find_model(model) {
+        Ok(m) => m,
+        Err(why) => {
+            eprintln!("error: --model: {why}");
+            return ExitCode::from(2);
+        }
+    };
+    let report = match flexarm_cli::modes::report(model, theta, payload) {
+        Ok(r) => r,
+        Err(e @ ModesError::Argument { .. }) => {
+            eprintln!("error: {e}");
+            return ExitCode::from(2);
+        }
+        Err(e) => {
+            eprintln!("error: {}: {e}", model.name());
+            return ExitCode::from(1);
+        }
+    };
+    let text = if json {
+        match flexarm::sim::output::to_json(&report) {
+            Ok(j) => j + "\n",
+            Err(e) => {
+                eprintln!("error: cannot serialise the result: {e}");
+                return ExitCode::from(1);
+            }
+        }
+    } else {
+        report.table()
+    };
+    // Not print!, which panics on a closed pipe.
+    let mut stdout = std::io::stdout().lock();
+    if let Err(e) = stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        eprintln!("error: cannot write the result to stdout: {e}");
+        return ExitCode::from(1);
+    }
+    let c = &report.convergence;
+    let off = c.unconverged().count();
+    if off > 0 {
+        eprintln!(
+            "warning: {}: {off} of its {} retained frequencies are more than {} % off their value with {} modes per flexible link: raise `modes` on its links to trust them",
+            report.model,
+            c.rows.len(),
+            100.0 * c.tolerance,
+            c.reference_modes_per_link
+        );
+    }
+    ExitCode::SUCCESS
 }
 
 /// The first non-finite matrix entry of an evaluation, with the argument that caused it:

@@ -4,6 +4,7 @@
 
 use crate::metrics::RunMetrics;
 use crate::reproduce::Profile;
+use flexarm::control::design::DesignConvergence;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -283,11 +284,11 @@ pub fn study_factors(p: &Profile) -> Vec<u32> {
 /// The stiffness study: the claims at each EI factor, with validity, μ and the time-scale
 /// separation the singular-perturbation split assumes (docs/model.md §9).
 fn stiffness_study(p: &Profile) -> String {
-    let mut r = String::from("\n## Stiffness study\n\nThe paper's arm at EI × 1, 10 and 100 (models/shen2023*.toml), every setting designed from the model (`design = \"from-model\"`, docs/model.md §9), judged by the same rules. μ = (min kᵢⱼ)^(−1/2); ω₁: the lowest held-joint mode along the path at the nominal 1 kg; ω_c: the slow loop's bandwidth; the law is the paper's slow subsystem when ω₁/ω_c ≥ 3, else the full model.\n\n| EI × | μ | ω₁ (rad/s) | ω_c (rad/s) | ω₁/ω_c | law | control rate (Hz) | worst peak abs w/l | all runs valid |");
+    let mut r = String::from("\n## Stiffness study\n\nThe paper's arm at EI × 1, 10 and 100 (models/shen2023*.toml), every setting designed from the model (`design = \"from-model\"`, docs/model.md §9), judged by the same rules. μ = (min kᵢⱼ)^(−1/2); ω₁: the lowest held-joint mode along the path at the nominal 1 kg; ω_c: the slow loop's bandwidth; the law is the paper's slow subsystem when ω₁/ω_c ≥ 3, else the full model; modes converged: whether ω₁ and the highest held and free modes at θ = 0 are within the tolerance of their value with more modes per link (docs/model.md §1.8), else the worst.\n\n| EI × | μ | ω₁ (rad/s) | ω_c (rad/s) | ω₁/ω_c | law | control rate (Hz) | modes converged | worst peak abs w/l | all runs valid |");
     for claim in CLAIMS {
         let _ = write!(r, " {} |", &claim[..claim.find(' ').unwrap_or(0)]);
     }
-    r.push_str("\n|---|---|---|---|---|---|---|---|---|");
+    r.push_str("\n|---|---|---|---|---|---|---|---|---|---|");
     for _ in CLAIMS {
         r.push_str("---|");
     }
@@ -306,13 +307,14 @@ fn stiffness_study(p: &Profile) -> String {
         let worst = runs.iter().map(|m| worst_ratio(m)).fold(0.0, f64::max);
         let _ = write!(
             r,
-            "| {factor} | {:.4} | {:.2} | {:.2} | {:.2} | {} | {:.0} | {worst:.3} | {} |",
+            "| {factor} | {:.4} | {:.2} | {:.2} | {:.2} | {} | {:.0} | {} | {worst:.3} | {} |",
             d.mu,
             d.omega_first_mode,
             d.omega_slow,
             d.separation,
             d.inverse_dynamics,
             d.min_control_rate,
+            converged(&d.mode_convergence),
             if runs.iter().all(|m| valid(m)) {
                 "yes"
             } else {
@@ -326,6 +328,24 @@ fn stiffness_study(p: &Profile) -> String {
     }
     r.push_str("\nThe control rate column is the design's lowest; the study's files run at the next multiple of 500 Hz above it, or 1 kHz.\n");
     r
+}
+
+/// "yes", or the least converged of the design's frequencies, e.g. "no (free 4: +50.0 %)".
+fn converged(c: &DesignConvergence) -> String {
+    if c.converged {
+        return "yes".into();
+    }
+    let worst = c
+        .used()
+        .into_iter()
+        .max_by(|a, b| a.error.abs().total_cmp(&b.error.abs()))
+        .expect("three frequencies");
+    format!(
+        "no ({} {}: {:+.1} %)",
+        worst.joints.as_str(),
+        worst.mode,
+        100.0 * worst.error
+    )
 }
 
 /// What limits the improved profile on the vibration claims, from its own figures; the

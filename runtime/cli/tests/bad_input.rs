@@ -1237,7 +1237,7 @@ fn cli_no_command() {
         2,
         &[
             "no command given",
-            "allowed commands: eval, reproduce, simulate, sweep",
+            "allowed commands: eval, modes, reproduce, simulate, sweep",
         ],
     );
 }
@@ -1252,7 +1252,7 @@ fn cli_unknown_command() {
         &[
             "unrecognized subcommand 'simulat'",
             "simulate",
-            "allowed commands: eval, reproduce, simulate, sweep",
+            "allowed commands: eval, modes, reproduce, simulate, sweep",
         ],
     );
 }
@@ -1543,6 +1543,61 @@ fn cli_eval_negative_payload() {
         ],
         2,
         &["--payload: must be a finite mass >= 0 kg, got -1"],
+    );
+}
+
+#[test]
+fn cli_modes_wrong_count() {
+    cli_row(
+        "cli_modes_wrong_count",
+        &nothing,
+        &["modes", "--model", "shen2023", "--theta", "0.1"],
+        2,
+        &["--theta: shen2023 has 2 joints, got 1 angle; give 2 comma-separated angles in rad"],
+    );
+}
+
+#[test]
+fn cli_modes_nan_angle() {
+    cli_row(
+        "cli_modes_nan_angle",
+        &nothing,
+        &["modes", "--model", "shen2023", "--theta", "0,nan"],
+        2,
+        &["--theta: joint 2 angle is NaN; give finite angles in rad"],
+    );
+}
+
+#[test]
+fn cli_modes_negative_payload() {
+    cli_row(
+        "cli_modes_negative_payload",
+        &nothing,
+        &["modes", "--model", "shen2023", "--payload", "-1"],
+        2,
+        &["--payload: must be a finite mass >= 0 kg and at most the model's max_payload 20 kg, got -1"],
+    );
+}
+
+#[test]
+fn cli_modes_payload_above_the_limit() {
+    cli_row(
+        "cli_modes_payload_above_the_limit",
+        &nothing,
+        &["modes", "--model", "shen2023", "--payload", "25"],
+        2,
+        &["--payload: must be a finite mass >= 0 kg and at most the model's max_payload 20 kg, got 25"],
+    );
+}
+
+#[test]
+fn cli_modes_rigid_model() {
+    cli_row(
+        "cli_modes_rigid_model",
+        &nothing,
+        &["modes", "--model", "rigid2"],
+        2,
+        &["--model: rigid2 has no modal coordinates (every link rigid): it has no modes to report"],
     );
 }
 

@@ -4,6 +4,7 @@
 
 mod bad_input;
 mod eval_cli;
+mod modes_cli;
 mod reproduce_cli;
 mod simulate_cli;
 mod sweep_cli;

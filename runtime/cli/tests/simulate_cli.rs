@@ -248,3 +248,35 @@ fn td_filter_factor_below_the_sample_period_is_rejected() {
     .replace("output_rate = 100.0", "output_rate = 20.0");
     rejected(&text, &["controller.td", "joint 1"]);
 }
+
+/// A from-model design on frequencies that are not converged in the mode count says so on
+/// stderr and in summary.json, and the run still succeeds.
+#[test]
+fn an_unconverged_design_warns_and_records_it() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let sc =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/stiffness/ei100-w-dm5.toml");
+    let out = dir.path().join("out");
+    let o = flexarm(&[
+        "simulate",
+        sc.to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{stderr}");
+    assert!(
+        stderr.contains("warning:")
+            && stderr
+                .contains("the from-model design used unconverged frequencies (joints-free mode 4"),
+        "{stderr}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("summary.json"))
+            .expect("JSON");
+    let c = &summary["design"]["mode_convergence"];
+    assert_eq!(c["converged"], false, "{c}");
+    assert_eq!(c["highest_free"]["joints"], "free");
+    assert_eq!(c["highest_free"]["mode"], 4);
+    assert_eq!(c["reference_modes_per_link"], 6);
+}

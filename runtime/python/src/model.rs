@@ -5,6 +5,7 @@
 use crate::arrays::{array, same_count, vectors, zeros, Expected, Vectors};
 use flexarm::catalog::AnyModel;
 use flexarm::dynamics::batch::{JointSpaceValues, Parts};
+use flexarm::sim::output::to_json;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
@@ -370,6 +371,23 @@ impl Model {
             None => PyValueError::new_err(format!("zeta: {}", e.source)),
         })?;
         Ok(array(py, z.batch, &[self.dof()], out))
+    }
+
+    /// The modes with the joints held and free at joint angles `theta` (rad, default all 0),
+    /// q = 0 and `payload` kg: a dict as `flexarm modes --json` prints it (per mode its
+    /// `frequency` in rad/s, each link's `link_strain_energy` share, `shape` and
+    /// `joint_motion`; `convergence`, the mode-count check at θ = 0, docs/model.md §1.8).
+    #[pyo3(signature = (theta=None, payload=0.0))]
+    fn modal_analysis<'py>(
+        &self,
+        py: Python<'py>,
+        theta: Option<Vec<f64>>,
+        payload: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let report = flexarm_cli::modes::report(self.inner, theta.as_deref(), payload)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let text = to_json(&report).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        py.import("json")?.call_method1("loads", (text,))
     }
 
     /// Modal coordinate `mode`'s (0-based, in ζ's modal order) shape φ at positions `x` (m

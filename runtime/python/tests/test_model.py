@@ -328,3 +328,18 @@ def test_inputs_need_not_be_float64_arrays():
     assert np.array_equal(model.mass_matrix(misaligned, payload=6.0), model.mass_matrix(np.zeros(9), payload=6.0))
     as_objects = np.array(list(z), dtype=object)
     assert np.array_equal(model.mass_matrix(as_objects, payload=6), as_float)
+
+
+def test_modal_analysis_is_what_flexarm_modes_reports(cli):
+    """The dict equals `flexarm modes --json`, and held modes lie below free ones (S ≤ M*ff)."""
+    m = flexarm.Model("tip_mount")
+    report = m.modal_analysis(theta=[0.4, -0.7], payload=1.5)
+    done = cli("modes", "--model", "tip_mount", "--theta", "0.4,-0.7", "--payload", "1.5", "--json")
+    assert report == json.loads(done.stdout)
+    held = [mode["frequency"] for mode in report["held"]]
+    free = [mode["frequency"] for mode in report["free"]]
+    assert len(held) == m.modes and all(h <= f for h, f in zip(held, free))
+    for mode in report["held"] + report["free"]:
+        assert abs(sum(mode["link_strain_energy"]) - 1.0) < 1e-9
+    with pytest.raises(ValueError, match="--theta: tip_mount has 2 joints, got 1 angle"):
+        m.modal_analysis(theta=[0.1])

@@ -289,3 +289,15 @@ def test_bad_campaigns_and_arguments_are_value_errors(root, tmp_path):
             flexarm.sweep(path, tmp_path / "out", jobs=jobs)
     with pytest.raises(ValueError, match=f"out {path}: exists and is not a directory"):
         flexarm.sweep(path, path)
+
+
+def test_an_unconverged_design_warns(cli, root, tmp_path):
+    """The stiff arm's design bounds its rate by free mode 4, unconverged with 2 modes per link."""
+    scenario = root / "scenarios/stiffness/ei100-w-dm5.toml"  # 10 s: a shorter path designs faster
+    done = cli("simulate", scenario, "--out", tmp_path / "cli")
+    with pytest.warns(flexarm.ConvergenceWarning) as caught:
+        run = flexarm.simulate(scenario)
+    record = run.summary["design"]["mode_convergence"]
+    assert record["converged"] is False
+    assert record["highest_free"]["mode"] == 4
+    assert f"warning: {caught[0].message}" in done.stderr

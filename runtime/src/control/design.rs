@@ -8,6 +8,7 @@ use super::settings::InverseDynamics;
 use super::tracking_differentiator::{CascadeParams, TdParams};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace};
 use crate::dynamics::plant::PlantError;
+use crate::model::mode_convergence::{Converged, Joints, ModeConvergence};
 use crate::model::GeneratedModel;
 use crate::numerics::riccati::solve_care;
 use nalgebra::{DMatrix, SMatrix};
@@ -83,6 +84,84 @@ pub struct Design {
     pub lqr_r: Vec<f64>,
     /// The estimator's excitation threshold (regressor units squared).
     pub min_excitation: f64,
+    /// Whether the frequencies behind ω₁ and ω_max are converged in the mode count.
+    pub mode_convergence: DesignConvergence,
+}
+
+/// The model's lowest held and highest held and free frequencies at θ = 0, where the
+/// generator computes its reference with more modes (docs/model.md §1.8), against it: the
+/// design fits the model as truncated, and says when that differs from the arm.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DesignConvergence {
+    /// Modes per flexible link of the reference.
+    pub reference_modes_per_link: usize,
+    /// Relative difference above which a frequency is unconverged.
+    pub tolerance: f64,
+    /// Joints-held mode 1, which places the slow loop's bandwidth.
+    pub first_held: Converged,
+    /// The highest held mode, which with the highest free one bounds the control rate.
+    pub highest_held: Converged,
+    /// The highest free mode.
+    pub highest_free: Converged,
+    /// All three within the tolerance.
+    pub converged: bool,
+    /// What `flexarm simulate` (and Python's `ConvergenceWarning`) says when not converged.
+    pub warning: Option<String>,
+}
+
+impl DesignConvergence {
+    /// The record from a model's constants with `modes` ≥ 1 modes; `None` when they hold fewer.
+    pub fn of(c: &ModeConvergence, modes: usize) -> Option<Self> {
+        let first_held = c.get(Joints::Held, 1)?;
+        let highest_held = c.get(Joints::Held, modes)?;
+        let highest_free = c.get(Joints::Free, modes)?;
+        let converged = [first_held, highest_held, highest_free]
+            .iter()
+            .all(|f| f.within(c.tolerance));
+        let mut record = DesignConvergence {
+            reference_modes_per_link: c.reference_modes_per_link,
+            tolerance: c.tolerance,
+            first_held,
+            highest_held,
+            highest_free,
+            converged,
+            warning: None,
+        };
+        record.warning = record.message();
+        Some(record)
+    }
+
+    /// The three frequencies the design used: held 1, the highest held, the highest free.
+    pub fn used(&self) -> [Converged; 3] {
+        [self.first_held, self.highest_held, self.highest_free]
+    }
+
+    /// One line for a user: which of the design's frequencies are unconverged, and by how much.
+    fn message(&self) -> Option<String> {
+        if self.converged {
+            return None;
+        }
+        let off: Vec<String> = self
+            .used()
+            .into_iter()
+            .filter(|c| !c.within(self.tolerance))
+            .map(|c| {
+                format!(
+                    "joints-{} mode {} {:.4} rad/s is {:+.1} % off {:.4}",
+                    c.joints.as_str(),
+                    c.mode,
+                    c.frequency,
+                    100.0 * c.error,
+                    c.reference
+                )
+            })
+            .collect();
+        Some(format!(
+            "the from-model design used unconverged frequencies ({} at θ = 0, against {} modes per flexible link): its rates and gains fit the truncated model, not the arm; raise `modes` on its links (docs/model.md §1.8)",
+            off.join("; "),
+            self.reference_modes_per_link
+        ))
+    }
 }
 
 /// Why a design failed.
@@ -242,6 +321,9 @@ pub fn design<
         lqr_q,
         lqr_r,
         min_excitation: EXCITATION_FRACTION * scale,
+        mode_convergence: DesignConvergence::of(&M::MODE_CONVERGENCE, NF).ok_or_else(|| {
+            DesignError::Modes("the generated crate has no convergence constants".into())
+        })?,
     })
 }
 
@@ -344,4 +426,57 @@ fn lqr_weights<
         (0..NR).map(|i| rho * sp.n_rr[(i, i)]).collect(),
         fastest,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(held_reference: &'static [f64], free_reference: &'static [f64]) -> DesignConvergence {
+        let c = ModeConvergence {
+            reference_modes_per_link: 6,
+            tolerance: 0.05,
+            held: &[10.0, 30.0, 60.0],
+            held_reference,
+            free: &[20.0, 45.0, 90.0],
+            free_reference,
+        };
+        DesignConvergence::of(&c, 3).expect("three modes")
+    }
+
+    #[test]
+    fn the_record_judges_the_lowest_held_and_the_highest_modes() {
+        // A middle mode off by 50 % is not one the design uses.
+        let used_converged = record(&[10.1, 20.0, 59.0], &[20.0, 30.0, 88.0]);
+        assert!(used_converged.converged);
+        assert_eq!(used_converged.warning.clone(), None);
+        assert_eq!(used_converged.used().map(|h| h.mode), [1, 3, 3]);
+        let high_free_off = record(&[10.1, 30.0, 59.0], &[20.0, 45.0, 60.0]);
+        assert!(!high_free_off.converged);
+        let w = high_free_off.warning.clone().expect("a warning");
+        assert!(
+            w.contains("joints-free mode 3 90.0000 rad/s is +50.0 % off 60.0000"),
+            "{w}"
+        );
+        assert!(!w.contains("joints-held"), "{w}");
+        let first_off = record(&[9.0, 30.0, 60.0], &[20.0, 45.0, 90.0]);
+        assert!(!first_off.converged);
+        assert!(first_off
+            .warning
+            .expect("a warning")
+            .contains("joints-held mode 1"));
+    }
+
+    #[test]
+    fn no_record_past_the_constants() {
+        let c = ModeConvergence {
+            reference_modes_per_link: 6,
+            tolerance: 0.05,
+            held: &[10.0],
+            held_reference: &[10.0],
+            free: &[20.0],
+            free_reference: &[20.0],
+        };
+        assert!(DesignConvergence::of(&c, 2).is_none());
+    }
 }

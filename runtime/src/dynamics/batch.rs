@@ -352,6 +352,15 @@ mod tests {
         const LINK_LENGTHS: &'static [f64] = &[1.0];
         const MODE_LINK: &'static [usize] = &[];
         const MAX_PAYLOAD: f64 = f64::INFINITY;
+        const MODE_CONVERGENCE: crate::model::mode_convergence::ModeConvergence =
+            crate::model::mode_convergence::ModeConvergence {
+                reference_modes_per_link: 6,
+                tolerance: 0.05,
+                held: &[],
+                held_reference: &[],
+                free: &[],
+                free_reference: &[],
+            };
         type Trig = ();
         fn trig(_: &[f64; 4]) {}
         fn mass_matrix(z: &[f64; 4], _: &(), m0: &mut [[f64; 4]; 4], cm: &mut [[f64; 4]; 4]) {

@@ -20,6 +20,7 @@ use faer::linalg::triangular_solve::{
 };
 use faer::{Mat, MatRef, Par, Side};
 use nalgebra::SMatrix;
+use serde::Serialize;
 
 /// Why a modal analysis could not be done.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -37,6 +38,14 @@ pub enum ModalError {
     /// No joint configuration was given.
     #[error("no joint configurations given")]
     EmptyPath,
+    /// A joint configuration of the wrong length.
+    #[error("{got} joint angles given, the model has {expected}")]
+    Joints {
+        /// The model's joints.
+        expected: usize,
+        /// Angles given.
+        got: usize,
+    },
 }
 
 /// The NF modes of one boundary condition at the joints, ascending in frequency.
@@ -96,6 +105,50 @@ pub struct ModalAnalysis<const NR: usize, const NF: usize> {
     /// the torque-driven arm; ω_free,k ≥ ω_held,k (S ≤ M*_ff) and, where k + NR ≤ NF,
     /// ω_free,k ≤ ω_held,k+NR (S differs from M*_ff by rank NR).
     pub free: Modes<NR, NF>,
+}
+
+/// One mode as a report shows it (`flexarm modes`): its frequency and where it lives.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// Mode number, counted from 1 in ascending frequency.
+    pub mode: usize,
+    /// ω (rad/s).
+    pub frequency: f64,
+    /// Each link's share of the mode's strain energy, Σ kᵢ vᵢ² over the link's modal
+    /// coordinates / ω² (0 on a rigid link; the shares sum to 1).
+    pub link_strain_energy: Vec<f64>,
+    /// v, the mode's modal coordinates (unit modal mass, [`Modes::shapes`]'s column).
+    pub shape: Vec<f64>,
+    /// θ, the joints' motion in the mode (rad per unit modal amplitude; zero when held).
+    pub joint_motion: Vec<f64>,
+}
+
+impl<const NR: usize, const NF: usize> Modes<NR, NF> {
+    /// The modes as [`ModeReport`]s, with the modal stiffnesses `stiffness` and the link
+    /// (0-based, of `links`) of each modal coordinate `mode_link`.
+    pub fn report(
+        &self,
+        stiffness: &[f64; NF],
+        mode_link: &[usize],
+        links: usize,
+    ) -> Vec<ModeReport> {
+        (0..NF)
+            .map(|k| {
+                let omega_sq = self.frequencies[k] * self.frequencies[k];
+                let mut share = vec![0.0; links];
+                for (i, &link) in mode_link.iter().enumerate().take(NF) {
+                    share[link] += stiffness[i] * self.shapes[(i, k)].powi(2) / omega_sq;
+                }
+                ModeReport {
+                    mode: k + 1,
+                    frequency: self.frequencies[k],
+                    link_strain_energy: share,
+                    shape: self.shapes.column(k).iter().copied().collect(),
+                    joint_motion: self.joint_motion.column(k).iter().copied().collect(),
+                }
+            })
+            .collect()
+    }
 }
 
 /// What a controller's design rules need over a path: the lowest held-joint frequency (the
@@ -247,6 +300,28 @@ impl<M: GeneratedModel<N>, const N: usize, const NV: usize, const NR: usize, con
         theta: &[f64; NR],
     ) -> Result<ModalAnalysis<NR, NF>, ModalError> {
         modes::<NV, NR, NF>(&self.mass_at(ws, theta)?, &Self::modal_stiffness())
+    }
+
+    /// Held-joint and free modes at θ (q = 0) as reports, held first.
+    pub fn modal_report(
+        &self,
+        ws: &mut JointSpaceWorkspace<N>,
+        theta: &[f64],
+    ) -> Result<(Vec<ModeReport>, Vec<ModeReport>), ModalError> {
+        if NF == 0 {
+            return Err(ModalError::NoModes);
+        }
+        let theta: &[f64; NR] = theta.try_into().map_err(|_| ModalError::Joints {
+            expected: NR,
+            got: theta.len(),
+        })?;
+        let modal = self.modal_analysis(ws, theta)?;
+        let k = Self::modal_stiffness();
+        let links = M::LINK_LENGTHS.len();
+        Ok((
+            modal.held.report(&k, M::MODE_LINK, links),
+            modal.free.report(&k, M::MODE_LINK, links),
+        ))
     }
 
     /// The held-joint modes alone at θ (q = 0): K_ff v = ω² M*_ff v.

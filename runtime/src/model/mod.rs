@@ -3,6 +3,7 @@
 
 pub mod deflection;
 pub mod evaluation;
+pub mod mode_convergence;
 
 /// A generated model: `N` coordinates, mass and Coriolis matrices split by payload mass, the
 /// payload point with its Jacobian (Cm = J_pᵀ J_p, docs/model.md §2), and the mode shapes that
@@ -33,6 +34,8 @@ pub trait GeneratedModel<const N: usize> {
     const MODE_LINK: &'static [usize];
     /// Largest payload mass the model file allows (kg); infinite when it sets none.
     const MAX_PAYLOAD: f64;
+    /// Its frequencies at θ = 0 against a reference with more modes (docs/model.md §1.8).
+    const MODE_CONVERGENCE: mode_convergence::ModeConvergence;
     /// Sines and cosines of the joint angles, computed once per state.
     type Trig: Copy;
 

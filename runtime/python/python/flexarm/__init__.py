@@ -32,6 +32,7 @@ __all__ = [
     "Run",
     "SimulationError",
     "Sweep",
+    "ConvergenceWarning",
     "ValidityWarning",
     "models",
     "reproduce",
@@ -45,6 +46,11 @@ PathLike = Union[str, "os.PathLike[str]"]
 
 class ValidityWarning(UserWarning):
     """A run left the small-deflection model's range of validity (docs/model.md §10)."""
+
+
+class ConvergenceWarning(UserWarning):
+    """A from-model design used frequencies that are not converged in the model's mode count
+    (docs/model.md §1.8): its rates and gains fit the truncated model, not the arm."""
 
 
 class Run(dict):
@@ -71,11 +77,15 @@ def simulate(scenario: Union[PathLike, Mapping[str, Any]], out: Optional[PathLik
 
     Raises ValueError for bad input (naming the file or dict, the field and what is allowed)
     and SimulationError for a run that fails; warns (ValidityWarning) when a link bends
-    beyond the small-deflection model's validity."""
+    beyond the small-deflection model's validity, and (ConvergenceWarning) when a from-model
+    design used frequencies its mode count has not converged."""
     if isinstance(scenario, Mapping) and not isinstance(scenario, dict):
         scenario = dict(scenario)
     columns, values, summary_text = _native.simulate(scenario, None if out is None else os.fspath(out))
     summary = json.loads(summary_text)
+    convergence = (summary.get("design") or {}).get("mode_convergence") or {}
+    if convergence.get("warning"):
+        warnings.warn(f"{summary['scenario']}: {convergence['warning']}", ConvergenceWarning, stacklevel=2)
     if summary.get("valid") is False:
         worst = max(summary["peak_deflection_ratio"])
         warnings.warn(
