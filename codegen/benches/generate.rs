@@ -25,3 +25,20 @@ fn four_links_three_modes(b: divan::Bencher) {
     let m = model("benches/chain4x3.toml");
     b.bench(|| generate(&m, "codegen/benches/chain4x3.toml"));
 }
+
+/// The tip mount with foreshortening on link 2 (11 coordinates).
+#[divan::bench(sample_count = 5)]
+fn tip_mount(b: divan::Bencher) {
+    let m = model("../models/tip_mount.toml");
+    b.bench(|| generate(&m, "models/tip_mount.toml"));
+}
+
+/// The same arm without foreshortening: what the option costs.
+#[divan::bench(sample_count = 5)]
+fn tip_mount_without_foreshortening(b: divan::Bencher) {
+    let mut m = model("../models/tip_mount.toml");
+    for link in &mut m.links {
+        link.foreshortening = false;
+    }
+    b.bench(|| generate(&m, "models/tip_mount.toml"));
+}
