@@ -82,64 +82,72 @@ fn momentum_below_1e_6(o: &Outcome) {
     assert!(p < 1e-6, "max |px|, |py|, |l0| = {p:e}");
 }
 
-/// chain3-w-ann: every joint within 0.01 rad of the path for the whole 10 s (max |e| 4.6e-4,
-/// 5.0e-4, 1.7e-3 rad; over the last 2 s 3.4e-5, 3.4e-5, 8.7e-5 rad); m̂ within 2 % of 2 kg
-/// from 0.17 s, no overshoot; momenta 4.9e-8; torques 3.6, 2.8, 1.6 N·m RMS (8.4, 7.3,
-/// 4.3 N·m at most); first-mode RMS after 2 s 9.9e-3, 4.3e-4, 9.1e-3 m.
+/// Every link's peak deflection within the small-deflection model's validity (docs/model.md
+/// §10): an example's figures mean nothing past it.
+fn inside_the_model_validity(o: &Outcome) {
+    let v = o.summary.vibration.as_ref().expect("closed-loop figures");
+    assert!(v.valid, "peak |w|/l {:?}", v.peak_deflection_ratio);
+}
+
+/// chain3-w-ann: every joint within 0.01 rad of the path for the whole 18 s (max |e| 1.1e-4,
+/// 8.5e-5, 3.0e-4 rad; over the last 2 s 2.3e-6, 1.8e-6, 4.9e-6 rad); m̂ within 2 % of 2 kg
+/// from 0.31 s, no overshoot; momenta 5.6e-10; torques 0.77, 0.63, 0.29 N·m RMS (2.1, 1.9,
+/// 0.85 N·m at most); first-mode RMS after 2 s 5.2e-3, 4.7e-5, 1.5e-3 m; link 1's peak
+/// deflection 2.0 % of its length. (The earlier 1.5 s segments, set for the motor on link 1's
+/// undeflected frame, bend it by 15 % on the tip mount: see the file's `[path]`.)
 #[test]
 fn chain3_example_tracks_its_path_and_finds_its_payload() {
     let r = example("chain3-w-ann");
     let m = &r.metrics;
     never_leaves_the_band(m);
-    below("max |e|", &r.max_abs_error(), &[1e-3, 1e-3, 2.5e-3]);
+    below("max |e|", &r.max_abs_error(), &[2.5e-4, 2e-4, 5e-4]);
     below(
         "max |e| last 2 s",
         &m.max_abs_error_last_2s,
-        &[1e-4, 1e-4, 2e-4],
+        &[7e-6, 5e-6, 1e-5],
     );
-    finds_the_payload(m, 0.25, 0.01);
+    finds_the_payload(m, 0.45, 0.01);
     momentum_below_1e_6(&r.outcome);
-    below("RMS τ", &m.rms_tau, &[5.0, 4.0, 2.5]);
-    below(
-        "max |τ|",
-        &r.outcome.summary.max_abs_tau,
-        &[12.0, 10.0, 6.0],
-    );
+    inside_the_model_validity(&r.outcome);
+    below("RMS τ", &m.rms_tau, &[1.1, 0.9, 0.45]);
+    below("max |τ|", &r.outcome.summary.max_abs_tau, &[3.0, 2.6, 1.2]);
     below(
         "first-mode RMS",
         &m.rms_mode1_after_2s,
-        &[1.5e-2, 1e-3, 1.5e-2],
+        &[7.5e-3, 1e-4, 2.5e-3],
     );
 }
 
-/// chain4-w-ann: every joint within 0.01 rad of the path for the whole 10 s (max |e| 7.1e-6,
-/// 7.2e-5, 8.4e-5, 9.6e-4 rad; over the last 2 s 9.9e-7, 1.6e-5, 1.7e-5, 4.9e-5 rad); m̂
-/// within 2 % of 1.2 kg from 0.18 s, no overshoot; momenta 6.7e-9; torques 5.5, 5.2, 2.3,
-/// 0.8 N·m RMS (12.6, 11.2, 6.0, 2.0 N·m at most); first-mode RMS after 2 s (links 2–4; link
-/// 1 is rigid) 1.8e-2, 2.9e-4, 4.3e-3 m.
+/// chain4-w-ann: every joint within 0.01 rad of the path for the whole 18 s (max |e| 3.2e-6,
+/// 3.0e-5, 3.3e-5, 1.9e-4 rad; over the last 2 s 1.9e-7, 1.8e-6, 1.6e-6, 1.8e-6 rad); m̂
+/// within 2 % of 1.2 kg from 0.64 s, no overshoot; momenta 5.0e-11; torques 0.90, 0.89, 0.51,
+/// 0.18 N·m RMS (2.0, 1.7, 1.2, 0.39 N·m at most); first-mode RMS after 2 s (links 2–4; link
+/// 1 is rigid) 6.2e-3, 2.4e-5, 9.2e-4 m; link 2's peak deflection 1.9 % of its length (18 %
+/// along the earlier 1.5 s segments: see the file's `[path]`).
 #[test]
 fn chain4_example_tracks_its_path_and_finds_its_payload() {
     let r = example("chain4-w-ann");
     let m = &r.metrics;
     never_leaves_the_band(m);
-    below("max |e|", &r.max_abs_error(), &[5e-5, 2e-4, 2e-4, 1.5e-3]);
+    below("max |e|", &r.max_abs_error(), &[1e-5, 7e-5, 7e-5, 3e-4]);
     below(
         "max |e| last 2 s",
         &m.max_abs_error_last_2s,
-        &[1e-5, 5e-5, 5e-5, 1e-4],
+        &[1e-6, 5e-6, 5e-6, 5e-6],
     );
-    finds_the_payload(m, 0.25, 0.01);
+    finds_the_payload(m, 0.9, 0.01);
     momentum_below_1e_6(&r.outcome);
-    below("RMS τ", &m.rms_tau, &[7.0, 7.0, 3.0, 1.2]);
+    inside_the_model_validity(&r.outcome);
+    below("RMS τ", &m.rms_tau, &[1.2, 1.2, 0.7, 0.27]);
     below(
         "max |τ|",
         &r.outcome.summary.max_abs_tau,
-        &[16.0, 14.0, 8.0, 3.0],
+        &[2.6, 2.3, 1.6, 0.6],
     );
     below(
         "first-mode RMS",
         &m.rms_mode1_after_2s,
-        &[2.5e-2, 1e-3, 6e-3],
+        &[8.5e-3, 8e-5, 1.3e-3],
     );
 }
 
@@ -242,17 +250,22 @@ zeta_dot = [0.2, -0.3, 0.0, 0.0, 0.0]
 /// A closed loop on the fixed-base `fixed2` along four via-points (true payload 1 kg), the
 /// payload from `estimator` (the `[controller.estimator]` table's body); the paper's network.
 ///
+/// Via-points every 4 s: 1.5 periods of the first held-joint mode, 2.4 rad/s at 1 kg with
+/// joint 2 on link 1's deflected tip (3.9 rad/s on the undeflected mount, where 2.5 s did the
+/// same). The earlier 2.5 s segments bend link 1 by 10.6 % of its length on the tip mount,
+/// past the model's validity (first-mode RMS 3.2e-2 m), 4 s by 2.9 %.
+///
 /// The WRLSM regresses on accelerations from the tracking differentiators, whose lag is about
 /// 4·h0·ω on a mode of ω (two stages, docs/model.md §4.2); link 2's held-joint mode is at
-/// 80–89 rad/s. Within 2 % of the payload from (h0 of both stages): 1 ms 0.15 s, 2 ms 1.0 s,
-/// 5 ms 5.3 s; with the paper's TD (h0 = 0.03–0.04 s) m̂ ranges over 0–5.1 kg after 0.5 s and
-/// never settles (a forgetting factor of 0.999 does not help: 0–5.4 kg), and with the paper's
-/// TD rates in the law too the run diverges at 1.7 s. Hence h0 = the control period, r = 1e5.
+/// 86–94 rad/s. Within 2 % of the payload from (h0 of both stages): 1 ms 0.13 s, 2 ms 1.3 s,
+/// 5 ms 1.9 s; with the paper's TD (h0 = 0.03–0.04 s) m̂ ranges over 0–2.1 kg after 0.5 s and
+/// never settles (a forgetting factor of 0.999 does not help: 0–2.2 kg), and with the paper's
+/// TD rates in the law too the run diverges at 1.8 s. Hence h0 = the control period, r = 1e5.
 fn fixed2(nominal: f64, estimator: &str) -> String {
     format!(
         r#"
 model = "fixed2"
-duration = 9.0
+duration = 13.5
 control_rate = 1000.0
 [plant]
 payload = 1.0
@@ -278,16 +291,16 @@ stage2_h0 = [0.001, 0.001]
 enabled = true
 [path]
 kind = "points"
-times = [0.0, 2.5, 5.0, 7.5]
+times = [0.0, 4.0, 8.0, 12.0]
 positions = [[0.0, 0.0], [0.4, -0.3], [0.7, 0.3], [0.3, 0.1]]
 "#
     )
 }
 
 /// The fixed-base path tracks with the WRLSM on fast-TD accelerations (nominal 0.3 kg) and
-/// with the estimate frozen at the true mass: within 0.01 rad throughout (max |e| 1.4e-5,
-/// 3.7e-5 rad either way), the WRLSM's m̂ within 2 % from 0.15 s (1.1 % overshoot); links'
-/// first-mode RMS after 2 s 1.1e-2, 4.5e-3 m.
+/// with the estimate frozen at the true mass: within 0.01 rad throughout (max |e| 4.2e-6,
+/// 1.6e-5 rad either way), the WRLSM's m̂ within 2 % from 0.13 s (0.6 % overshoot); links'
+/// first-mode RMS after 2 s 7.4e-3, 1.9e-3 m; link 1's peak deflection 2.9 % of its length.
 #[test]
 fn fixed2_tracks_with_the_wrlsm_or_a_frozen_estimate() {
     for (label, nominal, estimator) in [
@@ -301,13 +314,14 @@ fn fixed2_tracks_with_the_wrlsm_or_a_frozen_estimate() {
         below(
             &format!("{label}: max |e|"),
             &r.max_abs_error(),
-            &[5e-5, 1e-4],
+            &[1.5e-5, 5e-5],
         );
-        finds_the_payload(&r.metrics, 0.25, 0.03);
+        finds_the_payload(&r.metrics, 0.25, 0.015);
+        inside_the_model_validity(&r.outcome);
         below(
             &format!("{label}: first-mode RMS"),
             &r.metrics.rms_mode1_after_2s,
-            &[1.5e-2, 7e-3],
+            &[1e-2, 3e-3],
         );
         assert_eq!(r.outcome.summary.max_abs_momentum(), None);
     }
@@ -353,7 +367,7 @@ fn every_variant_runs_on_the_other_arms() {
         let path = workspace_root().join(format!("scenarios/examples/{name}.toml"));
         let base = std::fs::read_to_string(&path)
             .expect("example")
-            .replace("duration = 10.0", "duration = 1.0");
+            .replace("duration = 18.0", "duration = 1.0");
         let nominal: f64 = base
             .lines()
             .find_map(|l| l.strip_prefix("nominal_payload = "))
@@ -529,9 +543,13 @@ phase = [0.0]
 
 /// chain3-w-ann with a 2 kg target captured at 4 s and everything released at 8 s (the arm then
 /// carries nothing), the estimator on momentum changes over 0.05 s with the CUSUM test. The
-/// model is wrong by the event's mass until the window refills: with a 0.1 s window the 4 kg
-/// over-estimate after the release made joint 3 (high-frequency inertia ~7e-4 kg·m²) unstable
-/// at 2 kHz within that 0.1 s (torques of 7 kN·m); 0.05 s keeps it (measured: max |τ| 47 N·m).
+/// model is wrong by the event's mass until the window refills: with the motor on link 1's
+/// undeflected frame and the earlier 1.5 s path, a 0.1 s window let the 4 kg over-estimate
+/// after the release drive joint 3 (high-frequency inertia ~7e-4 kg·m²) unstable at 2 kHz
+/// within that 0.1 s (torques of 7 kN·m); on this arm and path 0.1 s holds too, and 0.05 s
+/// keeps the exposure short (measured either way: max |τ| 1.4 N·m). Momentum drift 3.0e-7: RK4's
+/// error (÷16 per halved step: 1.9e-8 at six steps per sample), the events themselves keep the
+/// momentum to 4e-15.
 #[test]
 fn chain3_captures_and_releases_with_its_own_setting() {
     use flexarm_cli::metrics::event_metrics;
@@ -561,6 +579,7 @@ fn chain3_captures_and_releases_with_its_own_setting() {
     }
     // After the release the arm carries nothing and the estimate follows.
     assert_eq!(m[1].payload, 0.0);
-    below("max |τ|", &o.summary.max_abs_tau, &[100.0; 3]);
+    below("max |τ|", &o.summary.max_abs_tau, &[3.0; 3]);
+    inside_the_model_validity(&o);
     assert!(o.summary.max_momentum_drift.expect("free-floating") < 1e-6);
 }

@@ -6,37 +6,37 @@ pub const REFERENCE_MODES_PER_LINK: usize = 6;
 pub const CONVERGENCE_TOLERANCE: f64 = 0.05;
 /// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
 pub const HELD_FREQUENCIES: [f64; MODES] = [
-    7.62840214565,
-    17.4764396134,
-    35.4025270217,
-    47.1393565939,
-    106.674006036,
-    283.549431673,
+    3.47557856451,
+    15.1426645742,
+    25.4496799704,
+    39.4396053435,
+    112.143024666,
+    289.29771806,
 ];
 /// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
 pub const HELD_FREQUENCIES_REFERENCE: [f64; MODES] = [
-    7.61997923272,
-    17.471579139,
-    34.792715555,
-    47.0236117274,
-    105.221866225,
-    122.839730478,
+    3.47542542315,
+    15.1124024632,
+    25.2569826509,
+    38.8659784356,
+    73.3258785337,
+    109.40503787,
 ];
 /// Joints-free flexible frequencies (rad/s), ascending, with this model's modes.
 pub const FREE_FREQUENCIES: [f64; MODES] = [
-    28.185114334,
-    45.2626320975,
-    75.3874426274,
-    164.444016033,
-    229.99654716,
-    749.606178562,
+    30.0645862337,
+    47.0728131189,
+    75.3846401886,
+    135.394403489,
+    230.01264078,
+    749.654074982,
 ];
 /// The lowest [`MODES`] joints-free frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
 pub const FREE_FREQUENCIES_REFERENCE: [f64; MODES] = [
-    28.0371714605,
-    44.9094915261,
-    75.0129748911,
-    103.62055421,
-    144.092827149,
-    224.499690009,
+    28.0306613014,
+    44.9065989701,
+    75.0106662221,
+    103.549590723,
+    144.076925514,
+    224.470059517,
 ];

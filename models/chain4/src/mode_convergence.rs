@@ -6,33 +6,33 @@ pub const REFERENCE_MODES_PER_LINK: usize = 6;
 pub const CONVERGENCE_TOLERANCE: f64 = 0.05;
 /// Joints-held flexible frequencies (rad/s), ascending, with this model's modes.
 pub const HELD_FREQUENCIES: [f64; MODES] = [
-    6.33466105088,
-    23.0209942076,
-    51.4796366931,
-    141.509176445,
-    155.02999449,
+    3.24655703869,
+    26.1677380679,
+    56.2828446125,
+    148.410650581,
+    169.561694728,
 ];
 /// The lowest [`MODES`] joints-held frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
 pub const HELD_FREQUENCIES_REFERENCE: [f64; MODES] = [
-    6.24161454532,
-    22.9493362132,
-    39.9368414661,
-    57.3489649241,
-    130.870110645,
+    3.23669084833,
+    15.9300070876,
+    31.7151305569,
+    56.6313955676,
+    72.2277344238,
 ];
 /// Joints-free flexible frequencies (rad/s), ascending, with this model's modes.
 pub const FREE_FREQUENCIES: [f64; MODES] = [
-    44.7741525109,
-    58.0996497839,
-    108.868565528,
-    193.188152934,
-    521.383634591,
+    35.9479386257,
+    57.4304468182,
+    108.923202504,
+    193.507868801,
+    521.4066005,
 ];
 /// The lowest [`MODES`] joints-free frequencies (rad/s) with [`REFERENCE_MODES_PER_LINK`] modes per flexible link.
 pub const FREE_FREQUENCIES_REFERENCE: [f64; MODES] = [
-    31.2801242634,
-    56.8515623195,
-    105.960539028,
-    111.167493624,
-    190.752872352,
+    31.2678905735,
+    56.8492191698,
+    105.850747769,
+    111.105553106,
+    190.721975214,
 ];
