@@ -4,6 +4,7 @@
 
 use flexarm_codegen::{generate, Model};
 use std::path::Path;
+use xtask::single;
 use std::process::{Command, ExitCode};
 use std::time::Instant;
 
@@ -23,14 +24,18 @@ pub fn run(root: &Path) -> ExitCode {
     let generation = start.elapsed();
     let dir = std::env::temp_dir().join(format!("flexarm-bench-compile-{}", std::process::id()));
     let result = (|| -> std::io::Result<std::time::Duration> {
-        std::fs::create_dir_all(dir.join("src"))?;
-        // A workspace of its own, so the build does not attach to an enclosing one.
-        std::fs::write(
-            dir.join("Cargo.toml"),
-            format!("{}\n[workspace]\n", krate.cargo_toml),
-        )?;
-        std::fs::write(dir.join("src/lib.rs"), &krate.lib_rs)?;
-        std::fs::write(dir.join("src/dynamics.rs"), &krate.dynamics_rs)?;
+        // Every file `regenerate --model` writes, the manifest a workspace of its own so the
+        // build does not attach to an enclosing one.
+        let files = single(&root.join(MODEL), &dir).map_err(std::io::Error::other)?.files;
+        for file in files {
+            std::fs::create_dir_all(file.path.parent().unwrap_or(&dir))?;
+            let contents = if file.path == dir.join("Cargo.toml") {
+                format!("{}\n[workspace]\n", file.contents)
+            } else {
+                file.contents
+            };
+            std::fs::write(&file.path, contents)?;
+        }
         let start = Instant::now();
         let status = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
             .args(["build", "--release", "--quiet", "--manifest-path"])
