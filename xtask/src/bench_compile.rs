@@ -4,9 +4,9 @@
 
 use flexarm_codegen::{generate, Model};
 use std::path::Path;
-use xtask::single;
 use std::process::{Command, ExitCode};
 use std::time::Instant;
+use xtask::single;
 
 const MODEL: &str = "codegen/benches/chain4x3.toml";
 
@@ -26,7 +26,9 @@ pub fn run(root: &Path) -> ExitCode {
     let result = (|| -> std::io::Result<std::time::Duration> {
         // Every file `regenerate --model` writes, the manifest a workspace of its own so the
         // build does not attach to an enclosing one.
-        let files = single(&root.join(MODEL), &dir).map_err(std::io::Error::other)?.files;
+        let files = single(&root.join(MODEL), &dir)
+            .map_err(std::io::Error::other)?
+            .files;
         for file in files {
             std::fs::create_dir_all(file.path.parent().unwrap_or(&dir))?;
             let contents = if file.path == dir.join("Cargo.toml") {

@@ -84,7 +84,8 @@ enum Command {
         json: bool,
     },
     /// Run every profile of the paper reproduction (scenarios/paper, scenarios/improved,
-    /// scenarios/capture): per-run outputs, DIR/summary.json and DIR/report.md.
+    /// scenarios/capture, scenarios/stiffness): per-run outputs, DIR/summary.json and
+    /// DIR/report.md.
     Reproduce {
         /// Output directory.
         #[arg(long, default_value = "results")]

@@ -1437,7 +1437,7 @@ fn cli_eval_nan() {
             ZETA_DOT,
         ],
         2,
-        &["--zeta: value 3 (theta1) must be finite, got NaN"],
+        &["--zeta: value 4 (theta1) must be finite, got NaN"],
     );
 }
 
@@ -1456,7 +1456,7 @@ fn cli_eval_infinity() {
             "0,0,0,0,0,0,0,0,-inf",
         ],
         2,
-        &["--zeta-dot: value 8 (q22) must be finite, got -inf"],
+        &["--zeta-dot: value 9 (q22) must be finite, got -inf"],
     );
 }
 
@@ -1475,7 +1475,7 @@ fn cli_eval_literal_overflows() {
             ZETA_DOT,
         ],
         2,
-        &["--zeta: value 0 (x0) must be finite, got inf"],
+        &["--zeta: value 1 (x0) must be finite, got inf"],
     );
 }
 

@@ -68,11 +68,11 @@ pub enum EvalError {
         names: String,
     },
     /// A value that is NaN or infinite.
-    #[error("{arg}: value {index} ({name}) must be finite, got {value}")]
+    #[error("{arg}: value {} ({name}) must be finite, got {value}", .index + 1)]
     NotFinite {
         /// The argument.
         arg: &'static str,
-        /// Position in the vector.
+        /// Position in the vector, from 0 (shown from 1).
         index: usize,
         /// Coordinate name.
         name: &'static str,
