@@ -89,6 +89,39 @@ pub struct ModelReport {
     pub convergence_elapsed: Duration,
 }
 
+impl ModelReport {
+    /// One line naming the retained frequencies more than the tolerance off the reference
+    /// (docs/model.md §1.8), the worst first; `None` when every one is within it.
+    pub fn convergence_warning(&self) -> Option<String> {
+        use flexarm_codegen::mode_convergence::{REFERENCE_MODES, TOLERANCE};
+        let rows = self.convergence.rows();
+        let off: Vec<_> = rows.iter().filter(|r| r.4.abs() > TOLERANCE).collect();
+        let worst = off.iter().max_by(|a, b| a.4.abs().total_cmp(&b.4.abs()))?;
+        let list = |kind: &str| -> Option<String> {
+            let modes: Vec<String> = off
+                .iter()
+                .filter(|r| r.0 == kind)
+                .map(|r| (r.1 + 1).to_string())
+                .collect();
+            (!modes.is_empty()).then(|| format!("joints-{kind} {}", modes.join(", ")))
+        };
+        let named: Vec<String> = ["held", "free"].into_iter().filter_map(list).collect();
+        Some(format!(
+            "{}: {} of its {} retained frequencies are more than {:.0} % off their value with {REFERENCE_MODES} modes per flexible link ({}; worst joints-{} mode {}, {:.4} vs {:.4} rad/s, {:+.1} %): raise `modes` on its links",
+            self.source,
+            off.len(),
+            rows.len(),
+            100.0 * TOLERANCE,
+            named.join("; "),
+            worst.0,
+            worst.1 + 1,
+            worst.2,
+            worst.3,
+            100.0 * worst.4
+        ))
+    }
+}
+
 /// A generated model crate under `models/` whose model file is gone.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Orphan {

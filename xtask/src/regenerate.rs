@@ -100,23 +100,20 @@ pub fn run(opts: &Options) -> ExitCode {
                 REFERENCE_MODES
             );
             for (kind, k, w, r, rel) in &rows {
+                let flag = if rel.abs() > TOLERANCE {
+                    "  unconverged"
+                } else {
+                    ""
+                };
                 say!(
-                    "    joints {kind} {:>2}: {w:>12.4} vs {r:>12.4} ({:+.1} %)",
+                    "    joints {kind} {:>2}: {w:>12.4} vs {r:>12.4} ({:+.1} %){flag}",
                     k + 1,
                     100.0 * rel
                 );
             }
         }
-        for (kind, k, w, r, rel) in rows {
-            if rel.abs() > TOLERANCE {
-                eprintln!(
-                    "warning: {}: joints-{kind} mode {} is {:+.1} % off its value with {REFERENCE_MODES} modes per flexible link ({w:.4} vs {r:.4} rad/s, more than {:.0} %): raise `modes` on its links",
-                    m.source,
-                    k + 1,
-                    100.0 * rel,
-                    100.0 * TOLERANCE
-                );
-            }
+        if let Some(w) = m.convergence_warning() {
+            eprintln!("warning: {w}");
         }
     }
     if opts.check {
