@@ -4,7 +4,7 @@
 use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
 use flexarm::numerics::integrator::Method;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::{Control, Failure, Outcome, SimError};
+use flexarm::sim::engine::{Control, Failure, Outcome, SimError, MOMENTUM_DRIFT_TOLERANCE};
 use flexarm_registry::run_scenario;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm_tests::workspace_root;
@@ -154,6 +154,13 @@ fn every_shipped_scenario_conserves_the_momentum() {
                         "{}: {s:?}",
                         f.display()
                     );
+                    // Ten times inside the tolerance that fails a run.
+                    let (_, d) = s.momentum_drift().expect("free-floating");
+                    assert!(
+                        d.ratio < 0.1 * MOMENTUM_DRIFT_TOLERANCE,
+                        "{}: {d:?}",
+                        f.display()
+                    );
                     if s.events.is_empty() {
                         assert!(s.max_abs_momentum().expect("free-floating") < 1e-6);
                     }
@@ -161,6 +168,37 @@ fn every_shipped_scenario_conserves_the_momentum() {
             });
         }
     });
+}
+
+/// The paper's W-ANN ΔM = 5 run at 1 kHz, where its sampled law is unstable
+/// (docs/model.md §6): the momentum drifts past the tolerance and the run fails, naming it.
+#[test]
+fn a_drifting_momentum_fails_the_run() {
+    let path = workspace_root().join("scenarios/paper/w-ann-dm5.toml");
+    let text = std::fs::read_to_string(&path).expect("w-ann-dm5.toml");
+    let at_1khz: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("control_rate") {
+                "control_rate = 1000.0"
+            } else {
+                l
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let sc = Scenario::from_str(&at_1khz, "w-ann-dm5-1khz.toml").unwrap_or_else(|e| panic!("{e}"));
+    match run_scenario(&sc, &mut |_, _| {}) {
+        Err(SimError::Failed {
+            time,
+            failure: Failure::MomentumDrift { ratio, .. },
+        }) => {
+            assert!(ratio > MOMENTUM_DRIFT_TOLERANCE);
+            assert!(time > 0.0 && time < sc.run.duration, "{time}");
+        }
+        Err(e) => panic!("another failure: {e}"),
+        Ok(o) => panic!("ran to the end: drift {:?}", o.summary.max_momentum_drift),
+    }
 }
 
 #[test]
@@ -188,6 +226,7 @@ torque = [300.0, 300.0]
                         | Failure::NotFiniteInStep { .. }
                         | Failure::OutOfRange { .. }
                         | Failure::Plant { .. }
+                        | Failure::MomentumDrift { .. }
                 ),
                 "{failure}"
             );

@@ -657,6 +657,29 @@ fn run_diverges() {
     );
 }
 
+/// The paper's W-ANN ΔM = 5 run at 1 kHz, where its sampled law is unstable: the momentum
+/// drifts, and the run fails at its end naming the component and the tolerance.
+#[test]
+fn run_momentum_drifts() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let text = std::fs::read_to_string(root.join("scenarios/paper/w-ann-dm5.toml"))
+        .expect("w-ann-dm5.toml")
+        .replace("control_rate = 2500.0", "control_rate = 1000.0");
+    assert!(text.contains("control_rate = 1000.0"));
+    cli_row(
+        "run_momentum_drifts",
+        &|d| std::fs::write(d.join("scenario.toml"), &text).expect("write scenario"),
+        &["simulate", "scenario.toml", "--out", "out"],
+        1,
+        &[
+            "error: scenario.toml: t = ",
+            "the momentum",
+            "of its scale",
+            "over the run (more than 1e-5): the integration is not accurate (a loop that diverges, or steps too long for the fastest mode): raise control_rate or the integrator's substeps",
+        ],
+    );
+}
+
 #[test]
 fn scenario_output_rate_nan() {
     scenario_row(

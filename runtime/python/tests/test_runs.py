@@ -122,6 +122,15 @@ def test_bad_scenarios_raise_the_commands_error_text(cli, root, tmp_path):
         flexarm.simulate(tmp_path / "missing.toml")
 
 
+def test_a_drifting_momentum_is_a_simulation_error(root, tmp_path):
+    """The paper's W-ANN ΔM = 5 run at 1 kHz: its sampled law diverges, the momentum drifts."""
+    text = (root / "scenarios/paper/w-ann-dm5.toml").read_text()
+    path = tmp_path / "w-ann-dm5-1khz.toml"
+    path.write_text(text.replace("control_rate = 2500.0", "control_rate = 1000.0"))
+    with pytest.raises(flexarm.SimulationError, match="the momentum .* drifted by .* over the run"):
+        flexarm.simulate(path)
+
+
 def test_a_failed_run_is_a_simulation_error(root, tmp_path):
     tomllib = pytest.importorskip("tomllib", reason="tomllib needs Python 3.11")
     path = shortened(root, "scenarios/improved/w-ann-dm5.toml", tmp_path, 1.0)

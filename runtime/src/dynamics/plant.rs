@@ -226,6 +226,28 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         let p = m * Vector::<N>::from(*zeta_dot);
         Some([p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]])
     }
+
+    /// The momenta with the size of their terms: (px, py, l0) as [`Plant::momentum`] and, per
+    /// component, Σⱼ |Mᵢⱼ ζ̇ⱼ| (l0's with |x0|·Σ|M₁ⱼζ̇ⱼ| + |y0|·Σ|M₀ⱼζ̇ⱼ|): what cancels to
+    /// give the momentum, the scale its drift is judged against. None on a fixed base.
+    pub fn momentum_and_scale(
+        &self,
+        ws: &mut PlantWorkspace<N>,
+        zeta: &[f64; N],
+        zeta_dot: &[f64; N],
+    ) -> Option<([f64; 3], [f64; 3])> {
+        if !M::FREE_FLOATING {
+            return None;
+        }
+        let m = mass_matrix::<M, N>(zeta, self.payload, ws);
+        let p = m * Vector::<N>::from(*zeta_dot);
+        let terms = |i: usize| (0..N).map(|j| (m[(i, j)] * zeta_dot[j]).abs()).sum::<f64>();
+        let (sx, sy) = (terms(0), terms(1));
+        Some((
+            [p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]],
+            [sx, sy, terms(2) + zeta[0].abs() * sy + zeta[1].abs() * sx],
+        ))
+    }
 }
 
 /// The model's K with the modes of the k-th flexible link times `scale[k]` (empty: unscaled).

@@ -15,6 +15,13 @@ use crate::model::{GeneratedModel, Shape};
 use crate::numerics::integrator::{IntegrationError, Integrator, Method, State};
 use nalgebra::{Cholesky, SMatrix, SVector};
 
+/// Largest momentum drift a free-floating run accepts, per component, relative to the
+/// largest size of the momentum's terms over the run ([`Plant::momentum_and_scale`]): the
+/// dynamics conserve momentum exactly, so the drift is the integrator's relative error.
+/// Every shipped scenario stays ten times below it (`tests/tests/plant.rs`); past it the run
+/// fails at its end, at the time of the largest drift.
+pub const MOMENTUM_DRIFT_TOLERANCE: f64 = 1.0e-5;
+
 /// Largest |ζᵢ| a run accepts: the generated sin/cos are specified to ±1e6 rad
 /// (`SIN_COS_MAX_ABS` of every generated crate); beyond it the state has diverged.
 pub const MAX_ABS_COORDINATE: f64 = 1.0e6;
@@ -99,6 +106,18 @@ pub enum Failure {
         coordinate: &'static str,
         /// Its magnitude.
         value: f64,
+    },
+    /// The momentum of a free-floating run drifted past [`MOMENTUM_DRIFT_TOLERANCE`].
+    #[error("the momentum {component} drifted by {drift:.3e}, {ratio:.1e} of its scale {scale:.3e} over the run (more than {MOMENTUM_DRIFT_TOLERANCE:e}): the integration is not accurate (a loop that diverges, or steps too long for the fastest mode): raise control_rate or the integrator's substeps")]
+    MomentumDrift {
+        /// `px`, `py` or `l0`.
+        component: &'static str,
+        /// |P − P(0) − P_exchanged|.
+        drift: f64,
+        /// The scale it is judged against.
+        scale: f64,
+        /// drift / scale.
+        ratio: f64,
     },
     /// The driver's torque is NaN or infinite.
     #[error("the controller's torque tau{joint} is not finite")]
@@ -360,13 +379,13 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             row.extend_from_slice(&y.zeta_dot);
             row.extend_from_slice(&tau);
             let energy = plant.energy(&mut ws, &y.zeta, &y.zeta_dot);
-            let momentum = plant.momentum(&mut ws, &y.zeta, &y.zeta_dot);
+            let momentum = plant.momentum_and_scale(&mut ws, &y.zeta, &y.zeta_dot);
             row.push(energy);
-            if let Some(p) = momentum {
+            if let Some((p, _)) = momentum {
                 row.extend_from_slice(&p);
             }
             row.push(plant.payload);
-            summary.record_row(energy, momentum);
+            summary.record_row(t, energy, momentum);
             driver
                 .values(t, &y, &mut row)
                 .map_err(|f| SimError::at(t, f))?;
@@ -383,6 +402,20 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         }
     }
     progress(config.samples, config.samples);
+    if let Some((t, d)) = summary
+        .momentum_drift()
+        .filter(|(_, d)| d.ratio > MOMENTUM_DRIFT_TOLERANCE)
+    {
+        return Err(SimError::at(
+            t,
+            Failure::MomentumDrift {
+                component: d.component,
+                drift: d.drift,
+                scale: d.scale,
+                ratio: d.ratio,
+            },
+        ));
+    }
     summary.finish(
         plant.energy(&mut ws, &y.zeta, &y.zeta_dot),
         &y.zeta,

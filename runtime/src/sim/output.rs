@@ -78,8 +78,28 @@ pub struct Summary {
     momentum_reference: Option<[f64; 3]>,
     #[serde(skip)]
     exchanged: [f64; 3],
+    /// Per component, the largest size of the momentum's terms over the rows, or of what
+    /// the events exchanged: the scale the drift is judged against.
+    #[serde(skip)]
+    momentum_scale: [f64; 3],
+    /// Per component, the largest drift and when it occurred (s).
+    #[serde(skip)]
+    component_drift: [(f64, f64); 3],
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
     pub wall_s: f64,
+}
+
+/// A momentum component's largest drift against its scale over the run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MomentumDrift {
+    /// `px`, `py` or `l0`.
+    pub component: &'static str,
+    /// |P − P(0) − P_exchanged| (N·s, or N·m·s for l0).
+    pub drift: f64,
+    /// The component's scale: the largest size of its terms over the run (same unit).
+    pub scale: f64,
+    /// drift / scale.
+    pub ratio: f64,
 }
 
 impl Summary {
@@ -115,6 +135,8 @@ impl Summary {
             },
             momentum_reference: None,
             exchanged: [0.0; 3],
+            momentum_scale: [0.0; 3],
+            component_drift: [(0.0, 0.0); 3],
             wall_s: 0.0,
         }
     }
@@ -139,13 +161,24 @@ impl Summary {
         self.events.push(record);
     }
 
-    /// Keeps the largest momenta, momentum drift and energy change over the output rows.
-    pub fn record_row(&mut self, energy: f64, momentum: Option<[f64; 3]>) {
-        if let Some(p @ [px, py, l0]) = momentum {
+    /// Keeps the largest momenta, momentum drift and energy change over the output rows at
+    /// time `t`; `momentum` is the momenta and their terms' size
+    /// ([`Plant::momentum_and_scale`]).
+    ///
+    /// [`Plant::momentum_and_scale`]: crate::dynamics::plant::Plant::momentum_and_scale
+    pub fn record_row(&mut self, t: f64, energy: f64, momentum: Option<([f64; 3], [f64; 3])>) {
+        if let Some((p @ [px, py, l0], scale)) = momentum {
             let p0 = *self.momentum_reference.get_or_insert(p);
-            let drift = (0..3)
-                .map(|i| (p[i] - p0[i] - self.exchanged[i]).abs())
-                .fold(0.0, f64::max);
+            let mut drift = 0.0f64;
+            for i in 0..3 {
+                let d = (p[i] - p0[i] - self.exchanged[i]).abs();
+                drift = drift.max(d);
+                let s = &mut self.momentum_scale[i];
+                *s = s.max(scale[i]).max(self.exchanged[i].abs());
+                if d > self.component_drift[i].0 {
+                    self.component_drift[i] = (d, t);
+                }
+            }
             self.max_momentum_drift = self.max_momentum_drift.map(|d| d.max(drift));
             for (m, v) in [
                 (&mut self.max_abs_px, px),
@@ -158,6 +191,33 @@ impl Summary {
         let change = (energy - self.energy_initial).abs();
         self.max_abs_energy_change = self.max_abs_energy_change.max(change);
         self.rows += 1;
+    }
+
+    /// The component whose largest drift is the largest share of its scale over the run,
+    /// with when it peaked; None on a fixed base.
+    pub fn momentum_drift(&self) -> Option<(f64, MomentumDrift)> {
+        self.max_momentum_drift?;
+        (0..3)
+            .map(|i| {
+                let (drift, t) = self.component_drift[i];
+                let scale = self.momentum_scale[i];
+                let ratio = if drift == 0.0 {
+                    0.0
+                } else {
+                    drift / scale.max(f64::MIN_POSITIVE)
+                };
+                let component = ["px", "py", "l0"][i];
+                (
+                    t,
+                    MomentumDrift {
+                        component,
+                        drift,
+                        scale,
+                        ratio,
+                    },
+                )
+            })
+            .max_by(|a, b| a.1.ratio.total_cmp(&b.1.ratio))
     }
 
     /// The end of the run.
@@ -444,6 +504,8 @@ mod tests {
             design: None,
             momentum_reference: None,
             exchanged: [0.0; 3],
+            momentum_scale: [0.0; 3],
+            component_drift: [(0.0, 0.0); 3],
             wall_s: 0.123_456_789_012_345,
         }
     }
