@@ -4,7 +4,9 @@
 use flexarm::dynamics::plant::{Disturbance, Plant, PlantWorkspace};
 use flexarm::numerics::integrator::Method;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::{Control, Failure, Outcome, SimError, MOMENTUM_DRIFT_TOLERANCE};
+use flexarm::sim::engine::{
+    Control, Failure, Outcome, SimError, ENERGY_GAIN_TOLERANCE, MOMENTUM_DRIFT_TOLERANCE,
+};
 use flexarm_registry::run_scenario;
 use flexarm_registry::{flexarm_model_shen2023 as paper, Shen2023};
 use flexarm_tests::workspace_root;
@@ -155,6 +157,12 @@ fn every_shipped_scenario_conserves_the_momentum() {
                         f.display()
                     );
                     // Ten times inside the tolerance that fails a run.
+                    let (ratio, ..) = s.energy_balance.worst();
+                    assert!(
+                        ratio < 0.1 * ENERGY_GAIN_TOLERANCE,
+                        "{}: energy gain {ratio:e} of its scale",
+                        f.display()
+                    );
                     let (_, d) = s.momentum_drift().expect("free-floating");
                     assert!(
                         d.ratio < 0.1 * MOMENTUM_DRIFT_TOLERANCE,
@@ -199,6 +207,37 @@ fn a_drifting_momentum_fails_the_run() {
         Err(e) => panic!("another failure: {e}"),
         Ok(o) => panic!("ran to the end: drift {:?}", o.summary.max_momentum_drift),
     }
+}
+
+/// fixed2 vibrating freely with RK4 just past its stability limit on the fastest mode
+/// (342 rad/s at 118 Hz: ωh = 2.9 > 2.83): no work is done, the energy grows, and the run fails
+/// naming it. A fixed base has no momentum to judge; at 120 Hz RK4 only dissipates.
+#[test]
+fn a_fixed_base_run_that_gains_energy_fails() {
+    let text = |rate: f64| {
+        format!(
+            "model = \"fixed2\"\nduration = 2.0\ncontrol_rate = {rate:.1}\noutput_rate = 2.0\n\
+             [plant]\npayload = 0.0\n[integrator]\nkind = \"rk4\"\n\
+             [initial]\nzeta = [0.2, -0.1, 0.01, 0.005, -0.002]\n\
+             [input]\nkind = \"constant\"\ntorque = [0.0, 0.0]\n"
+        )
+    };
+    let sc =
+        Scenario::from_str(&text(118.0), "fixed2-118hz.toml").unwrap_or_else(|e| panic!("{e}"));
+    match run_scenario(&sc, &mut |_, _| {}) {
+        Err(SimError::Failed {
+            failure: Failure::EnergyGain { ratio, gain, .. },
+            ..
+        }) => assert!(ratio > ENERGY_GAIN_TOLERANCE && gain > 0.0),
+        Err(e) => panic!("another failure: {e}"),
+        Ok(o) => panic!("ran to the end: {:?}", o.summary.energy_final),
+    }
+    let sc =
+        Scenario::from_str(&text(120.0), "fixed2-120hz.toml").unwrap_or_else(|e| panic!("{e}"));
+    let s = run_scenario(&sc, &mut |_, _| {})
+        .unwrap_or_else(|e| panic!("{e}"))
+        .summary;
+    assert!(s.energy_final < s.energy_initial);
 }
 
 #[test]

@@ -680,6 +680,28 @@ fn run_momentum_drifts() {
     );
 }
 
+/// fixed2 vibrating freely, RK4 past its stability limit on the fastest mode: no work is
+/// done and the energy grows, so the run fails naming it.
+#[test]
+fn run_energy_grows() {
+    let text = "model = \"fixed2\"\nduration = 2.0\ncontrol_rate = 118.0\noutput_rate = 2.0\n\
+                [plant]\npayload = 0.0\n[integrator]\nkind = \"rk4\"\n\
+                [initial]\nzeta = [0.2, -0.1, 0.01, 0.005, -0.002]\n\
+                [input]\nkind = \"constant\"\ntorque = [0.0, 0.0]\n";
+    cli_row(
+        "run_energy_grows",
+        &|d| std::fs::write(d.join("scenario.toml"), text).expect("write scenario"),
+        &["simulate", "scenario.toml", "--out", "out"],
+        1,
+        &[
+            "error: scenario.toml: t = ",
+            "the energy grew by",
+            "J beyond the work done on the arm",
+            "(more than 1e-4): the integration is not accurate",
+        ],
+    );
+}
+
 #[test]
 fn scenario_output_rate_nan() {
     scenario_row(

@@ -85,6 +85,9 @@ pub struct Summary {
     /// Per component, the largest drift and when it occurred (s).
     #[serde(skip)]
     component_drift: [(f64, f64); 3],
+    /// The energy against the work done, for the energy-gain check.
+    #[serde(skip)]
+    pub energy_balance: crate::sim::engine::EnergyBalance,
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
     pub wall_s: f64,
 }
@@ -137,6 +140,7 @@ impl Summary {
             exchanged: [0.0; 3],
             momentum_scale: [0.0; 3],
             component_drift: [(0.0, 0.0); 3],
+            energy_balance: Default::default(),
             wall_s: 0.0,
         }
     }
@@ -506,6 +510,7 @@ mod tests {
             exchanged: [0.0; 3],
             momentum_scale: [0.0; 3],
             component_drift: [(0.0, 0.0); 3],
+            energy_balance: Default::default(),
             wall_s: 0.123_456_789_012_345,
         }
     }
