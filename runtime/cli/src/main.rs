@@ -9,8 +9,9 @@ use flexarm::catalog::AnyModel;
 use flexarm::input::unusable_out_dir;
 use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
+use flexarm::sim::engine::seconds;
 use flexarm::sim::engine::SimError;
-use flexarm::sim::output::write_outputs;
+use flexarm::sim::output::{write_failure, write_outputs, FailedSummary};
 use flexarm_cli::modes::ModesError;
 use flexarm_cli::reproduce::{self, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
@@ -288,6 +289,26 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
         Err(e @ (SimError::Input(_) | SimError::Mismatch { .. })) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
+        }
+        Err(SimError::Failed { time, failure }) => {
+            let failed = FailedSummary {
+                scenario: scenario.run.label.clone(),
+                model: scenario.model.clone(),
+                failed: true,
+                time: seconds(time),
+                reason: failure.to_string(),
+            };
+            let written = match write_failure(out, &failed) {
+                Ok(()) => format!("; wrote {} (failed)", out.join("summary.json").display()),
+                Err(e) => format!("; {e}"),
+            };
+            eprintln!(
+                "error: {}: t = {} s: {}{written}",
+                path.display(),
+                failed.time,
+                failed.reason
+            );
+            return ExitCode::from(1);
         }
         Err(e) => {
             eprintln!("error: {}: {e}", path.display());

@@ -92,6 +92,37 @@ fn cli_row(row: &str, setup: &dyn Fn(&Path), args: &[&str], code: i32, needles: 
     assert_row(row, &o, code, needles, dir.path(), &before);
 }
 
+/// A run that starts and fails: `flexarm simulate scenario.toml --out out` on `text` exits 1
+/// with one error line holding the needles, and writes only out/summary.json, which says
+/// `failed` with the same time and reason.
+fn failed_run_row(row: &str, text: &str, needles: &[&str]) {
+    let dir = tempfile::tempdir().expect("temp dir");
+    std::fs::write(dir.path().join("scenario.toml"), text).expect("write scenario");
+    let mut before = tree(dir.path());
+    let o = flexarm_in(dir.path(), &["simulate", "scenario.toml", "--out", "out"]);
+    let out = dir.path().join("out");
+    before.extend([
+        out.display().to_string(),
+        out.join("summary.json").display().to_string(),
+    ]);
+    before.sort();
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap_or_default();
+    let json: serde_json::Value = serde_json::from_str(&summary).expect("summary.json is JSON");
+    assert_eq!(json["failed"], true, "{row}: {summary}");
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    let (time, reason) = (
+        json["time"].as_f64().expect("time"),
+        json["reason"].as_str().expect("reason"),
+    );
+    assert!(
+        stderr.contains(&format!(
+            "scenario.toml: t = {time} s: {reason}; wrote out/summary.json (failed)"
+        )),
+        "{row}: {stderr} against {summary}"
+    );
+    assert_row(row, &o, 1, needles, dir.path(), &before);
+}
+
 /// `flexarm simulate scenario.toml --out out` on `text`; asserts exit code 2 and the needles,
 /// the message beginning with the file and its line.
 fn scenario_row(row: &str, text: &str, needles: &[&str]) {
@@ -648,17 +679,9 @@ fn run_diverges() {
             "kind = \"sinusoid\"\namplitude = [2.0, 0.5]\nfrequency = [1.0, 2.0]",
             "kind = \"constant\"\ntorque = [300.0, 300.0]",
         );
-    cli_row(
-        "run_diverges",
-        &|d| std::fs::write(d.join("scenario.toml"), &text).expect("write scenario"),
-        &["simulate", "scenario.toml", "--out", "out"],
-        1,
-        &["error: scenario.toml: t = "],
-    );
+    failed_run_row("run_diverges", &text, &["error: scenario.toml: t = "]);
 }
 
-/// The paper's W-ANN ΔM = 5 run at 1 kHz, where its sampled law is unstable: the momentum
-/// drifts, and the run fails at its end naming the component and the tolerance.
 #[test]
 fn run_momentum_drifts() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -666,11 +689,9 @@ fn run_momentum_drifts() {
         .expect("w-ann-dm5.toml")
         .replace("control_rate = 2500.0", "control_rate = 1000.0");
     assert!(text.contains("control_rate = 1000.0"));
-    cli_row(
+    failed_run_row(
         "run_momentum_drifts",
-        &|d| std::fs::write(d.join("scenario.toml"), &text).expect("write scenario"),
-        &["simulate", "scenario.toml", "--out", "out"],
-        1,
+        &text,
         &[
             "error: scenario.toml: t = ",
             "the momentum",
@@ -688,11 +709,9 @@ fn run_energy_grows() {
                 [plant]\npayload = 0.0\n[integrator]\nkind = \"rk4\"\n\
                 [initial]\nzeta = [0.2, -0.1, 0.01, 0.005, -0.002]\n\
                 [input]\nkind = \"constant\"\ntorque = [0.0, 0.0]\n";
-    cli_row(
+    failed_run_row(
         "run_energy_grows",
-        &|d| std::fs::write(d.join("scenario.toml"), text).expect("write scenario"),
-        &["simulate", "scenario.toml", "--out", "out"],
-        1,
+        text,
         &[
             "error: scenario.toml: t = ",
             "the energy grew by",

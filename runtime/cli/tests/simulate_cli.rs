@@ -1,5 +1,5 @@
 //! `flexarm simulate`: the files and their columns, clear errors for bad scenarios (exit 2),
-//! a failed run (exit 1) that leaves no file behind.
+//! a failed run (exit 1) that leaves only a summary saying so.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -180,8 +180,10 @@ fn non_finite_values() {
     );
 }
 
+/// A diverging run exits 1 and writes only a summary that says it failed; a trajectory an
+/// earlier run left in the directory goes.
 #[test]
-fn diverging_run_fails_without_writing() {
+fn diverging_run_writes_only_its_failure() {
     let dir = tempfile::tempdir().expect("temp dir");
     let text = GOOD
         .replace("control_rate = 1000.0", "control_rate = 20.0")
@@ -193,6 +195,8 @@ fn diverging_run_fails_without_writing() {
         );
     let sc = scenario(dir.path(), &text);
     let out = dir.path().join("out");
+    std::fs::create_dir_all(&out).expect("out");
+    std::fs::write(out.join("trajectory.csv"), "t\n0\n").expect("an earlier trajectory");
     let o = flexarm(&["simulate", &sc, "--out", out.to_str().expect("utf-8")]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{stderr}");
@@ -200,7 +204,15 @@ fn diverging_run_fails_without_writing() {
         stderr.contains("t = ") && !stderr.contains("panicked"),
         "{stderr}"
     );
-    assert!(!out.join("trajectory.csv").exists() && !out.join("summary.json").exists());
+    assert!(!out.join("trajectory.csv").exists());
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("summary.json")).expect("summary.json"))
+            .expect("JSON");
+    assert_eq!(summary["failed"], true);
+    assert_eq!(summary["model"], "shen2023");
+    let reason = summary["reason"].as_str().expect("reason");
+    assert!(stderr.contains(reason), "{stderr} / {reason}");
+    assert!(summary["time"].as_f64().is_some_and(|t| t > 0.0 && t < 5.0));
 }
 
 #[test]

@@ -6,7 +6,8 @@ use crate::errors::{self, Origin, SimulationError};
 use crate::scenario_dict::toml_text;
 use flexarm::input::unusable_out_dir;
 use flexarm::scenario::Scenario;
-use flexarm::sim::output::{to_json, write_outputs};
+use flexarm::sim::engine::{seconds, SimError};
+use flexarm::sim::output::{to_json, write_failure, write_outputs, FailedSummary};
 use flexarm_cli::reproduce::{reproduce as run_profiles, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
 use flexarm_cli::sweep::manifest::Shard;
@@ -97,9 +98,29 @@ pub fn simulate<'py>(
             (sc, Origin::File)
         }
     };
-    let outcome = py
-        .detach(|| flexarm_registry::run_scenario(&sc, &mut |_, _| {}))
-        .map_err(|e| errors::run(e, origin, &sc.file))?;
+    let outcome = match py.detach(|| flexarm_registry::run_scenario(&sc, &mut |_, _| {})) {
+        Ok(o) => o,
+        Err(SimError::Failed { time, failure }) => {
+            // As `flexarm simulate` does: the directory says the run failed, and why.
+            if let Some(dir) = &out {
+                let failed = FailedSummary {
+                    scenario: sc.run.label.clone(),
+                    model: sc.model.clone(),
+                    failed: true,
+                    time: seconds(time),
+                    reason: failure.to_string(),
+                };
+                py.detach(|| write_failure(dir, &failed))
+                    .map_err(|e| SimulationError::new_err(e.to_string()))?;
+            }
+            return Err(errors::run(
+                SimError::Failed { time, failure },
+                origin,
+                &sc.file,
+            ));
+        }
+        Err(e) => return Err(errors::run(e, origin, &sc.file)),
+    };
     if let Some(dir) = &out {
         py.detach(|| write_outputs(dir, &outcome))
             .map_err(|e| SimulationError::new_err(e.to_string()))?;

@@ -127,8 +127,11 @@ def test_a_drifting_momentum_is_a_simulation_error(root, tmp_path):
     text = (root / "scenarios/paper/w-ann-dm5.toml").read_text()
     path = tmp_path / "w-ann-dm5-1khz.toml"
     path.write_text(text.replace("control_rate = 2500.0", "control_rate = 1000.0"))
-    with pytest.raises(flexarm.SimulationError, match="the momentum .* drifted by .* over the run"):
-        flexarm.simulate(path)
+    with pytest.raises(flexarm.SimulationError, match="the momentum .* drifted by .* over the run") as caught:
+        flexarm.simulate(path, out=tmp_path / "out")
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    assert summary["failed"] is True and summary["reason"] in str(caught.value)
+    assert not (tmp_path / "out" / "trajectory.csv").exists()
 
 
 def test_a_failed_run_is_a_simulation_error(root, tmp_path):

@@ -477,6 +477,41 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
     write_atomic(&dir.join("summary.json"), json.as_bytes())
 }
 
+/// summary.json of a run that failed: what ran, when and why it stopped, and no other figure
+/// (the state may no longer be finite).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct FailedSummary {
+    /// The scenario file.
+    pub scenario: String,
+    /// Model name.
+    pub model: String,
+    /// Always true: tells this file from a finished run's.
+    pub failed: bool,
+    /// Simulated time where the run failed (s).
+    pub time: f64,
+    /// Why, as the error message gives it.
+    pub reason: String,
+}
+
+/// Writes a failed run's `summary.json` into `dir` (created if missing), atomically, and
+/// removes a `trajectory.csv` an earlier run left there, so the directory holds no result
+/// the failed run did not produce.
+pub fn write_failure(dir: &Path, failed: &FailedSummary) -> Result<(), SimError> {
+    let output = |path: &Path, source: std::io::Error| SimError::Output {
+        path: path.display().to_string(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(|e| output(dir, e))?;
+    let summary = dir.join("summary.json");
+    let json = to_json(failed).map_err(|e| output(&summary, e.into()))?;
+    let trajectory = dir.join("trajectory.csv");
+    match std::fs::remove_file(&trajectory) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(output(&trajectory, e)),
+        _ => {}
+    }
+    write_atomic(&summary, json.as_bytes())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
