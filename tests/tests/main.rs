@@ -3,6 +3,7 @@
 //! registered model, which one binary compiles and links once. A family alone:
 //! `cargo test --workspace -- plant::`.
 
+mod actuators;
 mod beam_frequencies;
 mod capture_profile;
 mod closed_loop;

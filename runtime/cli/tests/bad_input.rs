@@ -412,6 +412,92 @@ fn scenario_damping_wrong_type() {
 }
 
 #[test]
+fn scenario_torque_limit_not_positive() {
+    scenario_row(
+        "scenario_torque_limit_not_positive",
+        &good_with("payload = 1.5", "payload = 1.5\ntorque_limit = [20.0, 0.0]"),
+        &["plant.torque_limit[1]", "in N·m > 0", "got 0"],
+    );
+}
+
+#[test]
+fn scenario_torque_limit_wrong_count() {
+    scenario_row(
+        "scenario_torque_limit_wrong_count",
+        &good_with("payload = 1.5", "payload = 1.5\ntorque_limit = [20.0]"),
+        &[
+            "plant.torque_limit",
+            "needs 2 limits (one per joint of model shen2023), got 1",
+        ],
+    );
+}
+
+#[test]
+fn scenario_joint_range_reversed() {
+    scenario_row(
+        "scenario_joint_range_reversed",
+        &good_with(
+            "payload = 1.5",
+            "payload = 1.5\njoint_range = [[-3.0, 3.0], [1.0, -1.0]]",
+        ),
+        &[
+            "plant.joint_range[1]",
+            "joint 2",
+            "min < max",
+            "got [1, -1]",
+        ],
+    );
+}
+
+#[test]
+fn scenario_joint_range_wrong_count() {
+    scenario_row(
+        "scenario_joint_range_wrong_count",
+        &good_with(
+            "payload = 1.5",
+            "payload = 1.5\njoint_range = [[-3.0, 3.0]]",
+        ),
+        &[
+            "plant.joint_range",
+            "needs 2 [min, max] ranges (one per joint of model shen2023), got 1",
+        ],
+    );
+}
+
+#[test]
+fn scenario_path_outside_joint_range() {
+    scenario_row(
+        "scenario_path_outside_joint_range",
+        &paper_with(
+            "[plant]\n",
+            "[plant]\njoint_range = [[-0.5, 0.5], [-3.0, 3.0]]\n",
+        ),
+        &[
+            "path: joint 1 reaches",
+            "rad at t = ",
+            "outside plant.joint_range [-0.5, 0.5] rad",
+        ],
+    );
+}
+
+#[test]
+fn run_joint_leaves_its_range() {
+    let text = good_with(
+        "payload = 1.5",
+        "payload = 1.5\njoint_range = [[-0.01, 0.01], [-3.0, 3.0]]",
+    )
+    .replace("duration = 0.1", "duration = 1.0");
+    failed_run_row(
+        "run_joint_leaves_its_range",
+        &text,
+        &[
+            "theta1 = ",
+            "left its range [-0.01, 0.01] rad (plant.joint_range)",
+        ],
+    );
+}
+
+#[test]
 fn scenario_stiffness_scale_zero() {
     scenario_row(
         "scenario_stiffness_scale_zero",

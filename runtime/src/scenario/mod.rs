@@ -60,6 +60,8 @@ pub struct Scenario {
     uniform_damping: Option<f64>,
     /// A single `plant.stiffness_scale` for every flexible link, expanded likewise.
     uniform_stiffness_scale: Option<f64>,
+    /// A single `plant.torque_limit` for every joint, expanded likewise.
+    uniform_torque_limit: Option<f64>,
     controller: Option<RawController>,
     path: Option<RawPath>,
 }
@@ -70,6 +72,8 @@ struct PlantFields {
     damping: OneOrMany,
     stiffness_scale: OneOrMany,
     disturbance: Disturbance,
+    torque_limit: OneOrMany,
+    joint_range: Vec<[f64; 2]>,
 }
 
 /// The sample counts of a run: duration, rates and how many samples and rows they give.
@@ -151,6 +155,7 @@ impl Scenario {
         };
         let (uniform_damping, damping) = plant.damping.split();
         let (uniform_stiffness_scale, stiffness_scale) = plant.stiffness_scale.split();
+        let (uniform_torque_limit, torque_limit) = plant.torque_limit.split();
         Ok(Scenario {
             file: file.to_string(),
             text: text.to_string(),
@@ -166,6 +171,8 @@ impl Scenario {
                 damping,
                 stiffness_scale,
                 disturbance: plant.disturbance,
+                torque_limit,
+                joint_range: plant.joint_range,
                 method,
                 zeta,
                 zeta_dot,
@@ -177,6 +184,7 @@ impl Scenario {
             horizon: timing.duration,
             uniform_damping,
             uniform_stiffness_scale,
+            uniform_torque_limit,
             controller: raw.controller,
             path: raw.path,
         })
@@ -222,12 +230,48 @@ impl Scenario {
         if let Some(s) = self.uniform_stiffness_scale {
             config.stiffness_scale = vec![s; shape.flexible_links()];
         }
+        if let Some(l) = self.uniform_torque_limit {
+            config.torque_limit = vec![l; shape.joints];
+        }
         self.check_model(&config, shape, names)?;
         if let Some(c) = &self.controller {
-            config.control =
-                Control::Composite(Box::new(controller::settings(self, c, shape, designer)?));
+            let settings = controller::settings(self, c, shape, designer)?;
+            self.check_path_range(&config, &settings.path, shape.joints)?;
+            config.control = Control::Composite(Box::new(settings));
         }
         Ok(config)
+    }
+
+    /// Refuses a desired path that leaves `plant.joint_range` at a control sample of the run,
+    /// naming the first joint and time it does.
+    fn check_path_range(
+        &self,
+        run: &RunConfig,
+        path: &crate::control::path::Path,
+        joints: usize,
+    ) -> Result<(), InputError> {
+        if run.joint_range.is_empty() {
+            return Ok(());
+        }
+        let (mut theta, mut rate, mut acc) =
+            (vec![0.0; joints], vec![0.0; joints], vec![0.0; joints]);
+        for k in 0..=run.samples {
+            let t = k as f64 / run.control_rate;
+            path.evaluate(t, &mut theta, &mut rate, &mut acc);
+            for (i, (&angle, &[min, max])) in theta.iter().zip(&run.joint_range).enumerate() {
+                if !(min..=max).contains(&angle) {
+                    return Err(self.error(
+                        "path",
+                        format!(
+                            "joint {} reaches {angle:.6} rad at t = {} s, outside plant.joint_range [{min}, {max}] rad; keep the path inside the range",
+                            i + 1,
+                            crate::sim::engine::seconds(t)
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Checks `run`'s vector lengths against the model's shape (`names`: its coordinates).
@@ -258,6 +302,24 @@ impl Scenario {
                     run.damping.len()
                 ),
             ));
+        }
+        for (field, n, what) in [
+            ("plant.torque_limit", run.torque_limit.len(), "limits"),
+            (
+                "plant.joint_range",
+                run.joint_range.len(),
+                "[min, max] ranges",
+            ),
+        ] {
+            if n != 0 && n != shape.joints {
+                return Err(self.error(
+                    field,
+                    format!(
+                        "needs {} {what} (one per joint of model {}), got {n}",
+                        shape.joints, self.model
+                    ),
+                ));
+            }
         }
         let flexible = shape.flexible_links();
         if !run.stiffness_scale.is_empty() && run.stiffness_scale.len() != flexible {
@@ -578,6 +640,35 @@ fn plant(src: &Source, raw: &RawScenario) -> Result<PlantFields, InputError> {
             ))
         }
     })?;
+    let torque_limit = raw
+        .plant
+        .torque_limit
+        .clone()
+        .unwrap_or(OneOrMany::Many(Vec::new()));
+    torque_limit.check(src, "plant.torque_limit", |l| {
+        if l.is_finite() && l > 0.0 {
+            Ok(())
+        } else {
+            Err(format!(
+                "must be the largest torque the joint's actuator applies, in N·m > 0, got {}",
+                number(l)
+            ))
+        }
+    })?;
+    let joint_range = raw.plant.joint_range.clone().unwrap_or_default();
+    for (i, &[min, max]) in joint_range.iter().enumerate() {
+        if !(min.is_finite() && max.is_finite() && min < max) {
+            return Err(src.error(
+                &format!("plant.joint_range[{i}]"),
+                format!(
+                    "joint {}: must be [min, max] in rad, finite, with min < max, got [{}, {}]",
+                    i + 1,
+                    number(min),
+                    number(max)
+                ),
+            ));
+        }
+    }
     let disturbance = match raw.plant.disturbance.unwrap_or(RawDisturbance::None) {
         RawDisturbance::None => Disturbance::None,
         RawDisturbance::Paper => Disturbance::Paper,
@@ -587,6 +678,8 @@ fn plant(src: &Source, raw: &RawScenario) -> Result<PlantFields, InputError> {
         damping,
         stiffness_scale,
         disturbance,
+        torque_limit,
+        joint_range,
     })
 }
 

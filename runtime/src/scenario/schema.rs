@@ -195,6 +195,8 @@ pub(super) struct RawPlant {
     pub(super) damping: Option<OneOrMany>,
     pub(super) stiffness_scale: Option<OneOrMany>,
     pub(super) disturbance: Option<RawDisturbance>,
+    pub(super) torque_limit: Option<OneOrMany>,
+    pub(super) joint_range: Option<Vec<[f64; 2]>>,
 }
 
 /// A number for every entry, or an array with one number per entry.

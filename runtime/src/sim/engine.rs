@@ -70,6 +70,12 @@ pub struct RunConfig {
     pub stiffness_scale: Vec<f64>,
     /// Joint disturbance ξ.
     pub disturbance: Disturbance,
+    /// Largest |τᵢ| the actuators apply (N·m), one per joint (empty: unlimited): the
+    /// driver's torque saturates there.
+    pub torque_limit: Vec<f64>,
+    /// Each joint's range [min, max] (rad), one per joint (empty: unlimited): a run whose
+    /// joint reaches its end fails.
+    pub joint_range: Vec<[f64; 2]>,
     /// Integrator.
     pub method: Method,
     /// Initial ζ (empty: zero).
@@ -135,6 +141,18 @@ pub enum Failure {
         scale: f64,
         /// gain / scale.
         ratio: f64,
+    },
+    /// A joint reached the end of its range (`[plant] joint_range`).
+    #[error("theta{joint} = {angle} rad left its range [{min}, {max}] rad (plant.joint_range)")]
+    JointRange {
+        /// Joint, 1-based.
+        joint: usize,
+        /// Its angle (rad).
+        angle: f64,
+        /// The range's lower end (rad).
+        min: f64,
+        /// The range's upper end (rad).
+        max: f64,
     },
     /// The driver's torque is NaN or infinite.
     #[error("the controller's torque tau{joint} is not finite")]
@@ -319,6 +337,12 @@ pub fn check_config<M: GeneratedModel<N>, const N: usize>(
     if !config.damping.is_empty() {
         sized("plant.damping", M::MODES, config.damping.len())?;
     }
+    if !config.torque_limit.is_empty() {
+        sized("plant.torque_limit", M::JOINTS, config.torque_limit.len())?;
+    }
+    if !config.joint_range.is_empty() {
+        sized("plant.joint_range", M::JOINTS, config.joint_range.len())?;
+    }
     if !config.stiffness_scale.is_empty() {
         sized(
             "plant.stiffness_scale",
@@ -441,6 +465,18 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
     for k in 0..=config.samples {
         let t = instant(k);
         check_state::<M, N>(&y).map_err(|f| SimError::at(t, f))?;
+        for (i, &[min, max]) in config.joint_range.iter().enumerate() {
+            let angle = y.zeta[M::BASE + i];
+            if !(min..=max).contains(&angle) {
+                let failure = Failure::JointRange {
+                    joint: i + 1,
+                    angle,
+                    min,
+                    max,
+                };
+                return Err(SimError::at(t, failure));
+            }
+        }
         if let Some(event) = pending.next_if(|e| e.sample == k) {
             let before = plant.energy(&mut ws, &y.zeta, &y.zeta_dot);
             let record = events::apply(event.kind, t, &mut plant, &mut ws, &mut y)
@@ -456,6 +492,12 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             .map_err(|f| SimError::at(t, f))?;
         if let Some(j) = tau.iter().position(|x| !x.is_finite()) {
             return Err(SimError::at(t, Failure::NonFiniteTorque { joint: j + 1 }));
+        }
+        for (i, (x, &limit)) in tau.iter_mut().zip(&config.torque_limit).enumerate() {
+            if x.abs() > limit {
+                *x = x.clamp(-limit, limit);
+                summary.record_saturation(i);
+            }
         }
         summary.record_torques(&tau);
         if k % config.output_every == 0 || k == config.samples {

@@ -58,6 +58,9 @@ pub struct Summary {
     pub max_abs_energy_change: f64,
     /// Largest |τᵢ| applied (N·m).
     pub max_abs_tau: Vec<f64>,
+    /// With `plant.torque_limit`: per joint, the time its torque was saturated (s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saturated_s: Option<Vec<f64>>,
     /// Final ζ.
     pub final_zeta: Vec<f64>,
     /// What the driver counted (a closed loop: the estimator's skipped and clamped updates).
@@ -85,6 +88,9 @@ pub struct Summary {
     /// Per component, the largest drift and when it occurred (s).
     #[serde(skip)]
     component_drift: [(f64, f64); 3],
+    /// The control period (s), the time one saturated sample counts.
+    #[serde(skip)]
+    sample_period: f64,
     /// The energy against the work done, for the energy-gain check.
     #[serde(skip)]
     pub energy_balance: crate::sim::engine::EnergyBalance,
@@ -128,6 +134,8 @@ impl Summary {
             energy_final: 0.0,
             max_abs_energy_change: 0.0,
             max_abs_tau: vec![0.0; M::JOINTS],
+            saturated_s: (!config.torque_limit.is_empty()).then(|| vec![0.0; M::JOINTS]),
+            sample_period: 1.0 / config.control_rate,
             final_zeta: vec![],
             controller_counters: BTreeMap::new(),
             controller_marks: BTreeMap::new(),
@@ -154,6 +162,13 @@ impl Summary {
     pub fn record_torques(&mut self, tau: &[f64]) {
         for (m, x) in self.max_abs_tau.iter_mut().zip(tau) {
             *m = m.max(x.abs());
+        }
+    }
+
+    /// Counts one control sample with joint `i`'s (0-based) torque at its limit.
+    pub fn record_saturation(&mut self, i: usize) {
+        if let Some(s) = self.saturated_s.as_mut() {
+            s[i] += self.sample_period;
         }
     }
 
@@ -536,6 +551,7 @@ mod tests {
             energy_final: 0.0,
             max_abs_energy_change: 123_456_789.123_456_79,
             max_abs_tau: vec![0.1 + 0.7, 1.0],
+            saturated_s: None,
             final_zeta: vec![-0.0, 1e300],
             controller_counters: BTreeMap::from([("updates".to_string(), u64::MAX)]),
             controller_marks: BTreeMap::from([("detections".to_string(), vec![3.0 + 0.009])]),
@@ -546,6 +562,7 @@ mod tests {
             momentum_scale: [0.0; 3],
             component_drift: [(0.0, 0.0); 3],
             energy_balance: Default::default(),
+            sample_period: 1e-3,
             wall_s: 0.123_456_789_012_345,
         }
     }
