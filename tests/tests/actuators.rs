@@ -87,3 +87,28 @@ torque = [2.0, 0.0]
         Ok(_) => panic!("2 N·m for 2 s turns joint 1 past 0.2 rad"),
     }
 }
+
+/// The controller knows the limit: the estimator regresses on the clamped torque the plant
+/// received, so with the torques held at their limits for part of the run the payload
+/// estimate still converges to the true mass (6 kg).
+#[test]
+fn the_estimate_converges_with_saturated_torques() {
+    let free = improved("").unwrap_or_else(|e| panic!("{e}"));
+    let limits: Vec<String> = free
+        .summary
+        .max_abs_tau
+        .iter()
+        .map(|t| format!("{}", 0.6 * t))
+        .collect();
+    let o = improved(&format!("torque_limit = [{}]", limits.join(", ")))
+        .unwrap_or_else(|e| panic!("{e}"));
+    let saturated = o.summary.saturated_s.clone().expect("recorded");
+    assert!(saturated.iter().any(|&t| t > 0.05), "{saturated:?}");
+    let m_hat = o
+        .trajectory
+        .column("m_hat")
+        .expect("the estimate's column")
+        .last()
+        .expect("rows");
+    assert!((m_hat - 6.0).abs() < 0.02 * 6.0, "m̂ = {m_hat}");
+}

@@ -46,6 +46,9 @@ pub struct RunMetrics {
     /// The from-model design, when the run has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub design: Option<Design>,
+    /// With `plant.torque_limit`: per joint, the time its torque was at the limit (s).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saturated_s: Option<Vec<f64>>,
     /// RMS of the network's error f − f̂ (all joints) before and after 2.5 s (N·m), for the
     /// report's claim 4; not part of summary.json.
     #[serde(skip)]
@@ -159,6 +162,7 @@ pub fn run_metrics(o: &Outcome, payload: f64) -> Result<RunMetrics, MetricsError
     m.events = event_metrics(&o.trajectory, &o.summary)?;
     m.vibration = o.summary.vibration.clone();
     m.design = o.summary.design.clone();
+    m.saturated_s.clone_from(&o.summary.saturated_s);
     m.estimated = o
         .summary
         .controller_counters
@@ -269,6 +273,7 @@ pub fn metrics(tr: &Trajectory, m: f64, wall_s: f64) -> Result<RunMetrics, Metri
         events: Vec::new(),
         vibration: None,
         design: None,
+        saturated_s: None,
         estimated: true,
         network_error_rms: [net(true), net(false)],
     })

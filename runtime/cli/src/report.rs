@@ -517,6 +517,7 @@ mod tests {
                 validity_limit: VALIDITY_LIMIT,
             }),
             design: None,
+            saturated_s: None,
             estimated: true,
             network_error_rms: net,
         }

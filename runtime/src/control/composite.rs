@@ -108,6 +108,8 @@ pub struct CompositeController<
     detections: Vec<f64>,
     tick: usize,
     last_tau: [f64; NR],
+    /// Per joint, +1 or −1 when the last command was clamped at its upper or lower limit.
+    saturated: [i8; NR],
     theta0: [f64; NR],
     _model: std::marker::PhantomData<M>,
 }
@@ -223,6 +225,7 @@ impl<
             detections: Vec::with_capacity(64),
             tick: 0,
             last_tau: [0.0; NR],
+            saturated: [0; NR],
             theta0,
             _model: std::marker::PhantomData,
         })
@@ -291,6 +294,13 @@ impl<
         }
         for (t, (slow, fast)) in tau.iter_mut().zip(d.tau_slow.iter().zip(&d.tau_fast)) {
             *t = slow + fast;
+        }
+        self.saturated = [0; NR];
+        for (i, &limit) in self.settings.torque_limit.iter().enumerate().take(NR) {
+            if tau[i].abs() > limit {
+                self.saturated[i] = if tau[i] > 0.0 { 1 } else { -1 };
+                tau[i] = tau[i].clamp(-limit, limit);
+            }
         }
         self.last_tau = *tau;
         self.tick += 1;
@@ -391,7 +401,14 @@ impl<
             .copy_from_slice(&zeta[first..first + inputs]);
         let f = net.output(&self.network_input);
         d.f_hat.copy_from_slice(&f);
-        net.adapt(&d.s, self.settings.period);
+        // Conditional integration: a joint held at a limit does not adapt further into it
+        // (Ŵ̇ = −γφs raises f̂ᵢ, and with it τᵢ, when sᵢ < 0).
+        let s: [f64; NR] = std::array::from_fn(|i| match self.saturated[i] {
+            1 if d.s[i] < 0.0 => 0.0,
+            -1 if d.s[i] > 0.0 => 0.0,
+            _ => d.s[i],
+        });
+        net.adapt(&s, self.settings.period);
     }
 
     /// Eq. 35 on the slow model, or on the full joint-space model at the measured modes with

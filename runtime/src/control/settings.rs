@@ -105,4 +105,8 @@ pub struct ControllerSettings {
     pub inverse_dynamics: InverseDynamics,
     /// The from-model design the unset settings came from (docs/model.md §9), for the record.
     pub design: Option<Design>,
+    /// The actuators' torque limits (N·m, per joint; empty: none), `plant.torque_limit`: the
+    /// command is clamped to them, the estimator regresses on the clamped torque and the
+    /// network does not adapt further into a saturated joint's limit.
+    pub torque_limit: Vec<f64>,
 }

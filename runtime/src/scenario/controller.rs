@@ -192,6 +192,7 @@ pub(super) fn settings(
             (None, None) => InverseDynamics::Slow,
         },
         design,
+        torque_limit: Vec::new(),
     })
 }
 

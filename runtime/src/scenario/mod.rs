@@ -235,7 +235,8 @@ impl Scenario {
         }
         self.check_model(&config, shape, names)?;
         if let Some(c) = &self.controller {
-            let settings = controller::settings(self, c, shape, designer)?;
+            let mut settings = controller::settings(self, c, shape, designer)?;
+            settings.torque_limit.clone_from(&config.torque_limit);
             self.check_path_range(&config, &settings.path, shape.joints)?;
             config.control = Control::Composite(Box::new(settings));
         }

@@ -494,7 +494,8 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
             return Err(SimError::at(t, Failure::NonFiniteTorque { joint: j + 1 }));
         }
         for (i, (x, &limit)) in tau.iter_mut().zip(&config.torque_limit).enumerate() {
-            if x.abs() > limit {
+            // At the limit counts too: a controller that knows it clamps its own command.
+            if x.abs() >= limit {
                 *x = x.clamp(-limit, limit);
                 summary.record_saturation(i);
             }
