@@ -3,6 +3,7 @@
 //! does not chatter and settles to 0.01 rad, with no per-run setting; and the vibration
 //! figures of summary.json (docs/model.md §10) agree with the trajectory they summarise.
 
+use flexarm::catalog::AnyModel;
 use flexarm::control::design::{Design, DesignRequest, Designer};
 use flexarm::control::path::Path;
 use flexarm::model::GeneratedModel;
@@ -218,4 +219,69 @@ fn vibration_figures_summarise_the_trajectory() {
         assert_eq!(v.valid, expect_valid, "{file}: {v:?}");
         assert!(v.payload_error_rms.is_finite() && v.payload_error_rms >= 0.0);
     }
+}
+
+/// After a via-point path ends, `residual_vibration_rms_after_path` is the RMS of each link's
+/// peak deflection from then on: at 2 kHz against the 100 Hz rows' `w` columns it agrees to a
+/// few per cent; a path that never ends (the paper's) has no such figure.
+#[test]
+fn the_vibration_after_the_path_is_measured_from_its_end() {
+    let path = workspace_root().join("scenarios/examples/chain3-w-ann.toml");
+    let sc = Scenario::from_file(&path).unwrap_or_else(|e| panic!("{e}"));
+    let end = match &sc.run_config(
+        &flexarm_registry::Chain3.shape(),
+        flexarm_registry::Chain3.coordinates(),
+        &flexarm_registry::Chain3,
+    ) {
+        Ok(c) => match &c.control {
+            flexarm::sim::engine::Control::Composite(s) => s.path.end().expect("via-points end"),
+            _ => panic!("closed loop"),
+        },
+        Err(e) => panic!("{e}"),
+    };
+    assert!(
+        end + 3.0 <= sc.run.duration,
+        "the path ends {end} s into a {} s run",
+        sc.run.duration
+    );
+    let o = run_scenario(&sc, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let v = o.summary.vibration.as_ref().expect("figures");
+    let after = v
+        .residual_vibration_rms_after_path
+        .as_ref()
+        .expect("a path that ends");
+    let t: Vec<f64> = o.trajectory.column("t").expect("t").collect();
+    let flexible: Vec<usize> = (0..3)
+        .filter(|l| o.trajectory.column(&format!("w{}", l + 1)).is_some())
+        .collect();
+    assert_eq!(after.len(), flexible.len());
+    for (k, &l) in flexible.iter().enumerate() {
+        let w: Vec<f64> = o
+            .trajectory
+            .column(&format!("w{}", l + 1))
+            .expect("w")
+            .collect();
+        let rows: Vec<f64> = t
+            .iter()
+            .zip(&w)
+            .filter(|(t, _)| **t >= end)
+            .map(|(_, w)| w * w)
+            .collect();
+        let rms = (rows.iter().sum::<f64>() / rows.len() as f64).sqrt();
+        assert!(
+            (after[k] - rms).abs() <= 0.05 * rms + 1e-12,
+            "link {}: {} vs rows {rms}",
+            l + 1,
+            after[k]
+        );
+        assert!(after[k] <= v.peak_deflection[k]);
+    }
+    let (paper, _, _) = run("scenarios/stiffness/ei100-w-dm5.toml");
+    assert!(paper
+        .summary
+        .vibration
+        .as_ref()
+        .expect("figures")
+        .residual_vibration_rms_after_path
+        .is_none());
 }

@@ -513,6 +513,7 @@ mod tests {
                 payload_error_rms: 0.0,
                 residual_vibration_rms: vec![0.0; 2],
                 torque_rate_rms: vec![0.0; 2],
+                residual_vibration_rms_after_path: None,
                 valid: ratio <= VALIDITY_LIMIT,
                 validity_limit: VALIDITY_LIMIT,
             }),

@@ -236,6 +236,11 @@ impl<
         self.estimator.as_ref().map(|(_, e)| e)
     }
 
+    /// The settings it runs with.
+    pub fn settings(&self) -> &ControllerSettings {
+        &self.settings
+    }
+
     /// Current payload estimate.
     pub fn payload_estimate(&self) -> f64 {
         match &self.estimator {

@@ -125,6 +125,16 @@ impl Path {
         }
     }
 
+    /// When the path comes to rest for good (s): its last via-point or sample; None for the
+    /// paper's and the sinusoids, which never end.
+    pub fn end(&self) -> Option<f64> {
+        match self {
+            Path::Paper | Path::Sinusoid(_) => None,
+            Path::Points(p) => p.times.last().copied(),
+            Path::Spline(s) => s.times.last().copied(),
+        }
+    }
+
     /// θd, θ̇d, θ̈d at `t`, one entry per joint; entries past the path's joints are zero.
     pub fn evaluate(&self, t: f64, theta: &mut [f64], rate: &mut [f64], acc: &mut [f64]) {
         debug_assert!(theta.len() == rate.len() && rate.len() == acc.len());

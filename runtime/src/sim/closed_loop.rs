@@ -63,6 +63,7 @@ impl<
             .map(|&l| M::LINK_LENGTHS[l])
             .collect();
         let first_mode = M::BASE + NR;
+        let path_end = controller.settings().path.end();
         ClosedLoop {
             controller,
             sensors: Sensors::new::<M>(sensors),
@@ -75,7 +76,7 @@ impl<
             last: Diagnostics::default(),
             peaks: vec![LinkPeak::default(); deflection.flexible_links()],
             deflection,
-            monitor: VibrationMonitor::new(lengths, NR, period),
+            monitor: VibrationMonitor::new(lengths, NR, period, path_end),
         }
     }
 
@@ -151,7 +152,7 @@ impl<
         self.deflection
             .peaks(&y.zeta[M::BASE + NR..], &mut self.peaks);
         self.monitor
-            .sample(self.peaks.iter().map(|p| p.deflection), &out);
+            .sample(t, self.peaks.iter().map(|p| p.deflection), &out);
         Ok(())
     }
 

@@ -26,6 +26,11 @@ pub struct Vibration {
     pub residual_vibration_rms: Vec<f64>,
     /// Per joint, RMS of (τ(k) − τ(k−1))/T over the control samples (N·m/s): chatter shows here.
     pub torque_rate_rms: Vec<f64>,
+    /// Per flexible link, RMS of its peak |deflection| (m) over the control samples from the
+    /// desired path's end to the run's (a path that ends: via-points or CSV samples): the
+    /// vibration the manoeuvre leaves behind.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub residual_vibration_rms_after_path: Option<Vec<f64>>,
     /// Every `peak_deflection_ratio` ≤ `validity_limit`.
     pub valid: bool,
     /// [`VALIDITY_LIMIT`].
@@ -44,11 +49,15 @@ pub struct VibrationMonitor {
     previous_tau: Vec<f64>,
     rate_sq: Vec<f64>,
     rates: usize,
+    path_end: Option<f64>,
+    after_sq: Vec<f64>,
+    after: usize,
 }
 
 impl VibrationMonitor {
-    /// A monitor for flexible links of the given lengths, `joints` torques at period `period`.
-    pub fn new(lengths: Vec<f64>, joints: usize, period: f64) -> Self {
+    /// A monitor for flexible links of the given lengths, `joints` torques at period `period`,
+    /// along a desired path that ends at `path_end` (s) if it does.
+    pub fn new(lengths: Vec<f64>, joints: usize, period: f64, path_end: Option<f64>) -> Self {
         let links = lengths.len();
         VibrationMonitor {
             lengths,
@@ -60,14 +69,22 @@ impl VibrationMonitor {
             previous_tau: Vec::with_capacity(joints),
             rate_sq: vec![0.0; joints],
             rates: 0,
+            path_end,
+            after_sq: vec![0.0; links],
+            after: 0,
         }
     }
 
-    /// One control sample: the links' peak |deflection| and the torques applied from it.
-    pub fn sample(&mut self, deflection: impl Iterator<Item = f64>, tau: &[f64]) {
-        for (p, w) in self.peak.iter_mut().zip(deflection) {
+    /// One control sample at `t`: the links' peak |deflection| and the torques applied from it.
+    pub fn sample(&mut self, t: f64, deflection: impl Iterator<Item = f64>, tau: &[f64]) {
+        let after = self.path_end.is_some_and(|end| t >= end);
+        for ((p, s), w) in self.peak.iter_mut().zip(&mut self.after_sq).zip(deflection) {
             *p = p.max(w.abs());
+            if after {
+                *s += w * w;
+            }
         }
+        self.after += usize::from(after);
         if self.previous_tau.len() == tau.len() {
             for ((s, t), p) in self.rate_sq.iter_mut().zip(tau).zip(&self.previous_tau) {
                 let rate = (t - p) / self.period;
@@ -110,6 +127,9 @@ impl VibrationMonitor {
                 .map(|s| rms(*s, self.rows))
                 .collect(),
             torque_rate_rms: self.rate_sq.iter().map(|s| rms(*s, self.rates)).collect(),
+            residual_vibration_rms_after_path: self
+                .path_end
+                .map(|_| self.after_sq.iter().map(|s| rms(*s, self.after)).collect()),
             validity_limit: VALIDITY_LIMIT,
         }
     }
