@@ -446,10 +446,19 @@ fn varying_load(name: &str, p: &Profile) -> String {
                 .map(|e| f(e).unwrap_or(f64::INFINITY))
                 .fold(0.0, f64::max)
         };
+        // A target met on a run that left the small-deflection model does not count.
+        let verdict = |met: bool| match judged(met, &[w]) {
+            Status::Reproduced => "met".to_string(),
+            Status::OutsideValidity => format!(
+                "outside the model's validity (peak abs w/l {:.2})",
+                worst_ratio(w)
+            ),
+            _ => "not met".to_string(),
+        };
         let _ = writeln!(
             r,
             "\n- W-ANN with change detection re-identifies the payload within {REIDENTIFY_TARGET_S} s of each event: **{}** (slowest {}), {}.",
-            if reid { "met" } else { "not met" },
+            verdict(reid),
             fmt_t(worst(&|e| e.reidentify_s)),
             if detected {
                 format!("by the change test, which fired {} after the events at the latest", fmt_t(worst(&|e| e.detect_delay_s)))
@@ -460,7 +469,7 @@ fn varying_load(name: &str, p: &Profile) -> String {
         let _ = writeln!(
             r,
             "- It recovers tracking (|e| ≤ 0.01 rad) within {RECOVER_TARGET_S} s of each event: **{}** (slowest {}).",
-            if rec { "met" } else { "not met" },
+            verdict(rec),
             fmt_t(worst(&|e| e.recover_s)),
         );
         if let Some(plain) = p.get("w-ann-no-detection") {
@@ -477,10 +486,13 @@ fn varying_load(name: &str, p: &Profile) -> String {
             let _ = writeln!(
                 r,
                 "- The same estimator without the change test (plain WRLSM) {slowest_text}: {}.",
-                if slowest > REIDENTIFY_TARGET_S {
-                    "the change test is what meets the target"
-                } else {
-                    "the target is met without the change test too, so it is not what meets it"
+                match (valid(w) && valid(plain), slowest > REIDENTIFY_TARGET_S) {
+                    (false, _) =>
+                        "the runs left the model's validity, so the comparison does not count",
+                    (true, true) => "the change test is what meets the target",
+                    (true, false) => {
+                        "the target is met without the change test too, so it is not what meets it"
+                    }
                 }
             );
         }
@@ -567,6 +579,39 @@ mod tests {
         assert_eq!(inside[0], Status::Reproduced);
         assert_eq!(outside[0], Status::OutsideValidity);
         assert_eq!(outside[1], Status::NotRun);
+    }
+
+    /// The capture targets, met by the figures, read "met" only on a run inside the model.
+    #[test]
+    fn a_capture_target_met_outside_the_model_is_not_met() {
+        let with_events = |ratio: f64| {
+            let mut m = run(1.0, [1.0, 0.1], ratio);
+            m.events = vec![crate::metrics::EventMetrics {
+                t: 4.0,
+                kind: "capture".into(),
+                payload: 2.0,
+                detect_delay_s: Some(0.01),
+                reidentify_s: Some(0.2),
+                recover_s: Some(0.5),
+                peak_error_after_event: 0.001,
+                peak_tau_after_event: 10.0,
+                momentum_error: Some(1e-12),
+                energy_loss: 0.1,
+            }];
+            let p: Profile = [("w-ann".to_string(), m)].into_iter().collect();
+            varying_load("capture", &p)
+        };
+        let inside = with_events(0.05);
+        assert_eq!(inside.matches("**met**").count(), 2, "{inside}");
+        let outside = with_events(1.86);
+        assert!(!outside.contains("**met**"), "{outside}");
+        assert_eq!(
+            outside
+                .matches("**outside the model's validity (peak abs w/l 1.86)**")
+                .count(),
+            2,
+            "{outside}"
+        );
     }
 
     #[test]

@@ -267,10 +267,15 @@ fn the_capture_profile_reports_both_events() {
             assert!(events[0].get(key).is_some(), "{run} lacks {key}");
         }
     }
+    // The targets read "met" only if W-ANN's run stayed inside the model's validity.
     let report = std::fs::read_to_string(out.join("report.md")).expect("report.md");
+    let verdict = match json["capture"]["w-ann"]["valid"].as_bool().expect("valid") {
+        true => "**met**",
+        false => "**outside the model's validity",
+    };
     assert!(
-        report.contains("within 0.5 s of each event: **met**")
-            && report.contains("within 2 s of each event: **met**"),
+        report.contains(&format!("within 0.5 s of each event: {verdict}"))
+            && report.contains(&format!("within 2 s of each event: {verdict}")),
         "{report}"
     );
 }
