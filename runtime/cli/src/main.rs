@@ -9,7 +9,6 @@ use flexarm::catalog::AnyModel;
 use flexarm::input::unusable_out_dir;
 use flexarm::model::evaluation::Evaluation;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::seconds;
 use flexarm::sim::engine::SimError;
 use flexarm::sim::output::{write_failure, write_outputs, FailedSummary};
 use flexarm_cli::modes::ModesError;
@@ -291,13 +290,7 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
             return ExitCode::from(2);
         }
         Err(SimError::Failed { time, failure }) => {
-            let failed = FailedSummary {
-                scenario: scenario.run.label.clone(),
-                model: scenario.model.clone(),
-                failed: true,
-                time: seconds(time),
-                reason: failure.to_string(),
-            };
+            let failed = FailedSummary::new(&scenario.run.label, &scenario.model, time, &failure);
             let written = match write_failure(out, &failed) {
                 Ok(()) => format!("; wrote {} (failed)", out.join("summary.json").display()),
                 Err(e) => format!("; {e}"),

@@ -6,7 +6,7 @@ use crate::errors::{self, Origin, SimulationError};
 use crate::scenario_dict::toml_text;
 use flexarm::input::unusable_out_dir;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::{seconds, SimError};
+use flexarm::sim::engine::SimError;
 use flexarm::sim::output::{to_json, write_failure, write_outputs, FailedSummary};
 use flexarm_cli::reproduce::{reproduce as run_profiles, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
@@ -103,13 +103,7 @@ pub fn simulate<'py>(
         Err(SimError::Failed { time, failure }) => {
             // As `flexarm simulate` does: the directory says the run failed, and why.
             if let Some(dir) = &out {
-                let failed = FailedSummary {
-                    scenario: sc.run.label.clone(),
-                    model: sc.model.clone(),
-                    failed: true,
-                    time: seconds(time),
-                    reason: failure.to_string(),
-                };
+                let failed = FailedSummary::new(&sc.run.label, &sc.model, time, &failure);
                 py.detach(|| write_failure(dir, &failed))
                     .map_err(|e| SimulationError::new_err(e.to_string()))?;
             }

@@ -406,14 +406,7 @@ impl<
             .copy_from_slice(&zeta[first..first + inputs]);
         let f = net.output(&self.network_input);
         d.f_hat.copy_from_slice(&f);
-        // Conditional integration: a joint held at a limit does not adapt further into it
-        // (Ŵ̇ = −γφs raises f̂ᵢ, and with it τᵢ, when sᵢ < 0).
-        let s: [f64; NR] = std::array::from_fn(|i| match self.saturated[i] {
-            1 if d.s[i] < 0.0 => 0.0,
-            -1 if d.s[i] > 0.0 => 0.0,
-            _ => d.s[i],
-        });
-        net.adapt(&s, self.settings.period);
+        net.adapt(&unwound(&d.s, &self.saturated), self.settings.period);
     }
 
     /// Eq. 35 on the slow model, or on the full joint-space model at the measured modes with
@@ -549,6 +542,17 @@ fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
     }
 }
 
+/// The sliding errors the network adapts on, by conditional integration: a joint held at a
+/// limit (`saturated` +1 upper, −1 lower) does not adapt further into it (Ŵ̇ = −γφs raises
+/// f̂ᵢ, and with it τᵢ, when sᵢ < 0).
+fn unwound<const NR: usize>(s: &[f64; NR], saturated: &[i8; NR]) -> [f64; NR] {
+    std::array::from_fn(|i| match saturated[i] {
+        1 if s[i] < 0.0 => 0.0,
+        -1 if s[i] > 0.0 => 0.0,
+        _ => s[i],
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -579,5 +583,12 @@ mod tests {
             }
         }
         assert_eq!(at(1.5), sine(1.5));
+    }
+
+    #[test]
+    fn a_saturated_joint_adapts_only_out_of_its_limit() {
+        let s = [-1.0, 1.0, -1.0, 1.0, 0.5];
+        // Upper limit: s < 0 would raise τ, s > 0 lowers it; lower limit the reverse.
+        assert_eq!(unwound(&s, &[1, 1, -1, -1, 0]), [0.0, 1.0, -1.0, 0.0, 0.5]);
     }
 }

@@ -2,6 +2,7 @@
 //! loop on the full plant and its outputs.
 
 pub mod closed_loop;
+pub mod conservation;
 pub mod engine;
 pub mod events;
 pub mod open_loop;

@@ -1,7 +1,7 @@
 //! What a run produces: the typed [`Trajectory`] (written as trajectory.csv) and the
 //! [`Summary`] (summary.json), and the one atomic writer every output file goes through.
 
-use super::engine::{Control, Outcome, RunConfig, SimError};
+use super::engine::{seconds, Control, Failure, Outcome, RunConfig, SimError};
 use super::events::EventRecord;
 use super::vibration::Vibration;
 use crate::control::design::Design;
@@ -93,7 +93,7 @@ pub struct Summary {
     sample_period: f64,
     /// The energy against the work done, for the energy-gain check.
     #[serde(skip)]
-    pub energy_balance: crate::sim::engine::EnergyBalance,
+    pub energy_balance: super::conservation::EnergyBalance,
     /// Wall-clock time of the run (s); the only field that differs between identical runs.
     pub wall_s: f64,
 }
@@ -148,7 +148,7 @@ impl Summary {
             exchanged: [0.0; 3],
             momentum_scale: [0.0; 3],
             component_drift: [(0.0, 0.0); 3],
-            energy_balance: Default::default(),
+            energy_balance: super::conservation::EnergyBalance::starting_at(energy),
             wall_s: 0.0,
         }
     }
@@ -188,17 +188,16 @@ impl Summary {
     pub fn record_row(&mut self, t: f64, energy: f64, momentum: Option<([f64; 3], [f64; 3])>) {
         if let Some((p @ [px, py, l0], scale)) = momentum {
             let p0 = *self.momentum_reference.get_or_insert(p);
-            let mut drift = 0.0f64;
             for i in 0..3 {
                 let d = (p[i] - p0[i] - self.exchanged[i]).abs();
-                drift = drift.max(d);
                 let s = &mut self.momentum_scale[i];
                 *s = s.max(scale[i]).max(self.exchanged[i].abs());
                 if d > self.component_drift[i].0 {
                     self.component_drift[i] = (d, t);
                 }
             }
-            self.max_momentum_drift = self.max_momentum_drift.map(|d| d.max(drift));
+            let drift = self.component_drift.iter().map(|c| c.0).fold(0.0, f64::max);
+            self.max_momentum_drift = Some(drift);
             for (m, v) in [
                 (&mut self.max_abs_px, px),
                 (&mut self.max_abs_py, py),
@@ -209,6 +208,7 @@ impl Summary {
         }
         let change = (energy - self.energy_initial).abs();
         self.max_abs_energy_change = self.max_abs_energy_change.max(change);
+        self.energy_balance.row(t, self.energy_initial, energy);
         self.rows += 1;
     }
 
@@ -493,7 +493,7 @@ pub fn write_outputs(dir: &Path, outcome: &Outcome) -> Result<(), SimError> {
 }
 
 /// summary.json of a run that failed: what ran, when and why it stopped, and no other figure
-/// (the state may no longer be finite).
+/// (the state may no longer be finite). Written by `flexarm simulate` and Python's `simulate`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FailedSummary {
     /// The scenario file.
@@ -506,6 +506,19 @@ pub struct FailedSummary {
     pub time: f64,
     /// Why, as the error message gives it.
     pub reason: String,
+}
+
+impl FailedSummary {
+    /// The record of `scenario` (its label) on `model`, failed at `time` with `failure`.
+    pub fn new(scenario: &str, model: &str, time: f64, failure: &Failure) -> Self {
+        FailedSummary {
+            scenario: scenario.to_string(),
+            model: model.to_string(),
+            failed: true,
+            time: seconds(time),
+            reason: failure.to_string(),
+        }
+    }
 }
 
 /// Writes a failed run's `summary.json` into `dir` (created if missing), atomically, and
