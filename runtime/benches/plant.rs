@@ -103,7 +103,7 @@ fn controller_step(b: divan::Bencher, profile: &str) {
     let Control::Composite(settings) = config(&scenario).control else {
         panic!("closed loop");
     };
-    let mut c = ControllerOf::<Shen2023>::new(*settings, &[0.0; paper::DOF])
+    let mut c = ControllerOf::<Shen2023>::new(*settings, &[0.0; paper::DOF], &[])
         .unwrap_or_else(|e| panic!("{e}"));
     let mut t = 0.0;
     b.bench_local(|| {

@@ -12,7 +12,9 @@ use super::payload_estimator::{
     regression_rows, PayloadEstimator, Regression, RegressionBuffers, UpdateStatus,
 };
 use super::rbf_network::{RbfLayout, RbfNetwork};
-use super::settings::{ControllerSettings, InverseDynamics, LqrSettings, Manifold, Startup};
+use super::settings::{
+    saturate, ControllerSettings, InverseDynamics, LqrSettings, Manifold, Startup,
+};
 use super::tracking_differentiator::{CascadedTd, TdError};
 use crate::dynamics::joint_space::{JointSpaceModel, JointSpaceWorkspace, SingularPerturbation};
 use crate::model::GeneratedModel;
@@ -108,8 +110,10 @@ pub struct CompositeController<
     detections: Vec<f64>,
     tick: usize,
     last_tau: [f64; NR],
-    /// Per joint, +1 or −1 when the last command was clamped at its upper or lower limit.
-    saturated: [i8; NR],
+    /// The actuators' torque limits (N·m per joint, `plant.torque_limit`; infinite: none): the
+    /// command is clamped to them, the estimator regresses on the clamped torque and the
+    /// network does not adapt further into a saturated joint's limit.
+    torque_limit: [f64; NR],
     theta0: [f64; NR],
     _model: std::marker::PhantomData<M>,
 }
@@ -170,14 +174,24 @@ impl<
         const NX: usize,
     > CompositeController<M, N, NV, NR, NF, NX>
 {
-    /// A controller at rest at ζ(0) (the differentiators start at the first measurement).
-    pub fn new(settings: ControllerSettings, zeta0: &[f64; N]) -> Result<Self, ControlError> {
+    /// A controller at rest at ζ(0) (the differentiators start at the first measurement) whose
+    /// actuators saturate at `torque_limit` (one per joint, or empty for none).
+    pub fn new(
+        settings: ControllerSettings,
+        zeta0: &[f64; N],
+        torque_limit: &[f64],
+    ) -> Result<Self, ControlError> {
         assert!(
             N == M::BASE + NV && NV == NR + NF && NR == M::JOINTS && NF == M::MODES && NX == 2 * NF,
             "controller dimensions (derived by generated_model!)"
         );
         let lambda = per_joint("lambda", &settings.lambda)?;
         let kv = per_joint("kv", &settings.kv)?;
+        let torque_limit = if torque_limit.is_empty() {
+            [f64::INFINITY; NR]
+        } else {
+            per_joint("torque_limit", torque_limit)?
+        };
         check_settings::<M, N, NR, NF>(&settings)?;
         let base = M::BASE;
         let mut tds = Vec::with_capacity(N);
@@ -225,7 +239,7 @@ impl<
             detections: Vec::with_capacity(64),
             tick: 0,
             last_tau: [0.0; NR],
-            saturated: [0; NR],
+            torque_limit,
             theta0,
             _model: std::marker::PhantomData,
         })
@@ -300,13 +314,7 @@ impl<
         for (t, (slow, fast)) in tau.iter_mut().zip(d.tau_slow.iter().zip(&d.tau_fast)) {
             *t = slow + fast;
         }
-        self.saturated = [0; NR];
-        for (i, &limit) in self.settings.torque_limit.iter().enumerate().take(NR) {
-            if tau[i].abs() > limit {
-                self.saturated[i] = if tau[i] > 0.0 { 1 } else { -1 };
-                tau[i] = tau[i].clamp(-limit, limit);
-            }
-        }
+        saturate(tau, &self.torque_limit, |_| {});
         self.last_tau = *tau;
         self.tick += 1;
         Ok(d)
@@ -406,7 +414,10 @@ impl<
             .copy_from_slice(&zeta[first..first + inputs]);
         let f = net.output(&self.network_input);
         d.f_hat.copy_from_slice(&f);
-        net.adapt(&unwound(&d.s, &self.saturated), self.settings.period);
+        net.adapt(
+            &unwound(&d.s, &self.last_tau, &self.torque_limit),
+            self.settings.period,
+        );
     }
 
     /// Eq. 35 on the slow model, or on the full joint-space model at the measured modes with
@@ -542,14 +553,18 @@ fn lqr_gain<const NR: usize, const NF: usize, const NX: usize>(
     }
 }
 
-/// The sliding errors the network adapts on, by conditional integration: a joint held at a
-/// limit (`saturated` +1 upper, −1 lower) does not adapt further into it (Ŵ̇ = −γφs raises
-/// f̂ᵢ, and with it τᵢ, when sᵢ < 0).
-fn unwound<const NR: usize>(s: &[f64; NR], saturated: &[i8; NR]) -> [f64; NR] {
-    std::array::from_fn(|i| match saturated[i] {
-        1 if s[i] < 0.0 => 0.0,
-        -1 if s[i] > 0.0 => 0.0,
-        _ => s[i],
+/// The sliding errors the network adapts on, by conditional integration: a joint whose last
+/// command `tau` was held at its limit does not adapt further into it (Ŵ̇ = −γφs raises f̂ᵢ,
+/// and with it τᵢ, when sᵢ < 0).
+fn unwound<const NR: usize>(s: &[f64; NR], tau: &[f64; NR], limit: &[f64; NR]) -> [f64; NR] {
+    std::array::from_fn(|i| {
+        let at_upper = tau[i] >= limit[i] && s[i] < 0.0;
+        let at_lower = tau[i] <= -limit[i] && s[i] > 0.0;
+        if at_upper || at_lower {
+            0.0
+        } else {
+            s[i]
+        }
     })
 }
 
@@ -589,6 +604,8 @@ mod tests {
     fn a_saturated_joint_adapts_only_out_of_its_limit() {
         let s = [-1.0, 1.0, -1.0, 1.0, 0.5];
         // Upper limit: s < 0 would raise τ, s > 0 lowers it; lower limit the reverse.
-        assert_eq!(unwound(&s, &[1, 1, -1, -1, 0]), [0.0, 1.0, -1.0, 0.0, 0.5]);
+        let limit = [2.0; 5];
+        let tau = [2.0, 2.0, -2.0, -2.0, 1.9];
+        assert_eq!(unwound(&s, &tau, &limit), [0.0, 1.0, -1.0, 0.0, 0.5]);
     }
 }

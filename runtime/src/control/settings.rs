@@ -105,8 +105,15 @@ pub struct ControllerSettings {
     pub inverse_dynamics: InverseDynamics,
     /// The from-model design the unset settings came from (docs/model.md §9), for the record.
     pub design: Option<Design>,
-    /// The actuators' torque limits (N·m, per joint; empty: none), `plant.torque_limit`: the
-    /// command is clamped to them, the estimator regresses on the clamped torque and the
-    /// network does not adapt further into a saturated joint's limit.
-    pub torque_limit: Vec<f64>,
+}
+
+/// Clamps each torque to its limit (`limits` empty: none); `saturated(i)` for each joint at or
+/// past it. The one rule of the plant's actuators and of a controller that knows them.
+pub fn saturate(tau: &mut [f64], limits: &[f64], mut saturated: impl FnMut(usize)) {
+    for (i, (x, &limit)) in tau.iter_mut().zip(limits).enumerate() {
+        if x.abs() >= limit {
+            *x = x.clamp(-limit, limit);
+            saturated(i);
+        }
+    }
 }

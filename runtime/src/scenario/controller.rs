@@ -192,7 +192,6 @@ pub(super) fn settings(
             (None, None) => InverseDynamics::Slow,
         },
         design,
-        torque_limit: Vec::new(),
     })
 }
 

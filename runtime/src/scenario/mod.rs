@@ -235,8 +235,7 @@ impl Scenario {
         }
         self.check_model(&config, shape, names)?;
         if let Some(c) = &self.controller {
-            let mut settings = controller::settings(self, c, shape, designer)?;
-            settings.torque_limit.clone_from(&config.torque_limit);
+            let settings = controller::settings(self, c, shape, designer)?;
             self.check_path_range(&config, &settings.path, shape.joints)?;
             config.control = Control::Composite(Box::new(settings));
         }

@@ -268,9 +268,12 @@ pub fn run<
             if config.zeta.len() == N {
                 zeta0.copy_from_slice(&config.zeta);
             }
-            let controller =
-                CompositeController::<M, N, NV, NR, NF, NX>::new((**settings).clone(), &zeta0)
-                    .map_err(|e| SimError::at(0.0, e))?;
+            let controller = CompositeController::<M, N, NV, NR, NF, NX>::new(
+                (**settings).clone(),
+                &zeta0,
+                &config.torque_limit,
+            )
+            .map_err(|e| SimError::at(0.0, e))?;
             let mut driver = ClosedLoop::new(
                 controller,
                 &plant,

@@ -8,7 +8,7 @@ use super::output::{Summary, Trajectory};
 use super::sensors::SensorSettings;
 use super::vibration::Vibration;
 use crate::control::composite::ControlError;
-use crate::control::settings::ControllerSettings;
+use crate::control::settings::{saturate, ControllerSettings};
 use crate::dynamics::plant::{mass_matrix, Disturbance, Plant, PlantError, PlantWorkspace};
 use crate::input::InputError;
 use crate::model::{GeneratedModel, Shape};
@@ -430,16 +430,12 @@ pub fn run_with<M: GeneratedModel<N>, const N: usize>(
         if let Some(j) = tau.iter().position(|x| !x.is_finite()) {
             return Err(SimError::at(t, Failure::NonFiniteTorque { joint: j + 1 }));
         }
-        for (i, (x, &limit)) in tau.iter_mut().zip(&config.torque_limit).enumerate() {
-            // At the limit counts too: a controller that knows it clamps its own command.
-            if x.abs() >= limit {
-                *x = x.clamp(-limit, limit);
-                // The last sample's torque is recorded, never applied.
-                if k < config.samples {
-                    summary.record_saturation(i);
-                }
+        saturate(&mut tau, &config.torque_limit, |i| {
+            // The last sample's torque is recorded, never applied.
+            if k < config.samples {
+                summary.record_saturation(i);
             }
-        }
+        });
         summary.record_torques(&tau);
         if k % config.output_every == 0 || k == config.samples {
             row.clear();
