@@ -289,22 +289,16 @@ fn simulate(path: &Path, out: Option<&Path>) -> ExitCode {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
-        Err(SimError::Failed { time, failure }) => {
-            let failed = FailedSummary::new(&scenario.run.label, &scenario.model, time, &failure);
-            let written = match write_failure(out, &failed) {
-                Ok(()) => format!("; wrote {} (failed)", out.join("summary.json").display()),
-                Err(e) => format!("; {e}"),
-            };
-            eprintln!(
-                "error: {}: t = {} s: {}{written}",
-                path.display(),
-                failed.time,
-                failed.reason
-            );
-            return ExitCode::from(1);
-        }
         Err(e) => {
-            eprintln!("error: {}: {e}", path.display());
+            // A failed run still writes its summary, with the reason.
+            let written = match FailedSummary::of(&scenario.run.label, &scenario.model, &e) {
+                Some(failed) => match write_failure(out, &failed) {
+                    Ok(()) => format!("; wrote {} (failed)", out.join("summary.json").display()),
+                    Err(e) => format!("; {e}"),
+                },
+                None => String::new(),
+            };
+            eprintln!("error: {}: {e}{written}", path.display());
             return ExitCode::from(1);
         }
         Ok(o) => o,

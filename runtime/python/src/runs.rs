@@ -6,7 +6,6 @@ use crate::errors::{self, Origin, SimulationError};
 use crate::scenario_dict::toml_text;
 use flexarm::input::unusable_out_dir;
 use flexarm::scenario::Scenario;
-use flexarm::sim::engine::SimError;
 use flexarm::sim::output::{to_json, write_failure, write_outputs, FailedSummary};
 use flexarm_cli::reproduce::{reproduce as run_profiles, ReproduceError, PROFILES};
 use flexarm_cli::sweep::campaign::Campaign;
@@ -100,20 +99,16 @@ pub fn simulate<'py>(
     };
     let outcome = match py.detach(|| flexarm_registry::run_scenario(&sc, &mut |_, _| {})) {
         Ok(o) => o,
-        Err(SimError::Failed { time, failure }) => {
-            // As `flexarm simulate` does: the directory says the run failed, and why.
-            if let Some(dir) = &out {
-                let failed = FailedSummary::new(&sc.run.label, &sc.model, time, &failure);
+        Err(e) => {
+            // As `flexarm simulate` does: the directory says a failed run failed, and why.
+            if let (Some(dir), Some(failed)) =
+                (&out, FailedSummary::of(&sc.run.label, &sc.model, &e))
+            {
                 py.detach(|| write_failure(dir, &failed))
                     .map_err(|e| SimulationError::new_err(e.to_string()))?;
             }
-            return Err(errors::run(
-                SimError::Failed { time, failure },
-                origin,
-                &sc.file,
-            ));
+            return Err(errors::run(e, origin, &sc.file));
         }
-        Err(e) => return Err(errors::run(e, origin, &sc.file)),
     };
     if let Some(dir) = &out {
         py.detach(|| write_outputs(dir, &outcome))

@@ -1,7 +1,7 @@
 //! What a run produces: the typed [`Trajectory`] (written as trajectory.csv) and the
 //! [`Summary`] (summary.json), and the one atomic writer every output file goes through.
 
-use super::engine::{seconds, Control, Failure, Outcome, RunConfig, SimError};
+use super::engine::{seconds, Control, Outcome, RunConfig, SimError};
 use super::events::EventRecord;
 use super::vibration::Vibration;
 use crate::control::design::Design;
@@ -509,15 +509,19 @@ pub struct FailedSummary {
 }
 
 impl FailedSummary {
-    /// The record of `scenario` (its label) on `model`, failed at `time` with `failure`.
-    pub fn new(scenario: &str, model: &str, time: f64, failure: &Failure) -> Self {
-        FailedSummary {
+    /// The record of `scenario` (its label) on `model` when `error` is a failed run
+    /// ([`SimError::Failed`]); None for any other error (bad input, output).
+    pub fn of(scenario: &str, model: &str, error: &SimError) -> Option<Self> {
+        let SimError::Failed { time, failure } = error else {
+            return None;
+        };
+        Some(FailedSummary {
             scenario: scenario.to_string(),
             model: model.to_string(),
             failed: true,
-            time: seconds(time),
+            time: seconds(*time),
             reason: failure.to_string(),
-        }
+        })
     }
 }
 
