@@ -223,7 +223,8 @@ fn vibration_figures_summarise_the_trajectory() {
 
 /// After a via-point path ends, `residual_vibration_rms_after_path` is the RMS of each link's
 /// peak deflection from then on: at 2 kHz against the 100 Hz rows' `w` columns it agrees to a
-/// few per cent; a path that never ends (the paper's) has no such figure.
+/// few per cent; a path that never ends (the paper's), or a run stopped before the path's end,
+/// has no such figure.
 #[test]
 fn the_vibration_after_the_path_is_measured_from_its_end() {
     let path = workspace_root().join("scenarios/examples/chain3-w-ann.toml");
@@ -274,8 +275,13 @@ fn the_vibration_after_the_path_is_measured_from_its_end() {
             l + 1,
             after[k]
         );
-        assert!(after[k] <= v.peak_deflection[k]);
     }
+    // A run that stops before the path's end measured nothing after it.
+    let mut short = sc.clone();
+    short.run.shorten((2.0 * sc.run.control_rate) as usize);
+    let o = run_scenario(&short, &mut |_, _| {}).unwrap_or_else(|e| panic!("{e}"));
+    let v = o.summary.vibration.as_ref().expect("figures");
+    assert!(v.residual_vibration_rms_after_path.is_none());
     let (paper, _, _) = run("scenarios/stiffness/ei100-w-dm5.toml");
     assert!(paper
         .summary

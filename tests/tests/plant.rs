@@ -265,7 +265,6 @@ torque = [300.0, 300.0]
                         | Failure::NotFiniteInStep { .. }
                         | Failure::OutOfRange { .. }
                         | Failure::Plant { .. }
-                        | Failure::MomentumDrift { .. }
                 ),
                 "{failure}"
             );

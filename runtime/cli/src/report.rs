@@ -450,7 +450,8 @@ fn varying_load(name: &str, p: &Profile) -> String {
         let verdict = |met: bool| match judged(met, &[w]) {
             Status::Reproduced => "met".to_string(),
             Status::OutsideValidity => format!(
-                "outside the model's validity (peak abs w/l {:.2})",
+                "{} (peak abs w/l {:.2})",
+                Status::OutsideValidity.label(),
                 worst_ratio(w)
             ),
             _ => "not met".to_string(),

@@ -219,12 +219,7 @@ impl<M: GeneratedModel<N>, const N: usize> Plant<M, N> {
         zeta: &[f64; N],
         zeta_dot: &[f64; N],
     ) -> Option<[f64; 3]> {
-        if !M::FREE_FLOATING {
-            return None;
-        }
-        let m = mass_matrix::<M, N>(zeta, self.payload, ws);
-        let p = m * Vector::<N>::from(*zeta_dot);
-        Some([p[0], p[1], p[2] + zeta[0] * p[1] - zeta[1] * p[0]])
+        self.momentum_and_scale(ws, zeta, zeta_dot).map(|(p, _)| p)
     }
 
     /// The momenta with the size of their terms: (px, py, l0) as [`Plant::momentum`] and, per

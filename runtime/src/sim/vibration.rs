@@ -28,7 +28,8 @@ pub struct Vibration {
     pub torque_rate_rms: Vec<f64>,
     /// Per flexible link, RMS of its peak |deflection| (m) over the control samples from the
     /// desired path's end to the run's (a path that ends: via-points or CSV samples): the
-    /// vibration the manoeuvre leaves behind.
+    /// vibration the manoeuvre leaves behind. None for a path that never ends or ends after
+    /// the run.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub residual_vibration_rms_after_path: Option<Vec<f64>>,
     /// Every `peak_deflection_ratio` ≤ `validity_limit`.
@@ -127,9 +128,9 @@ impl VibrationMonitor {
                 .map(|s| rms(*s, self.rows))
                 .collect(),
             torque_rate_rms: self.rate_sq.iter().map(|s| rms(*s, self.rates)).collect(),
-            residual_vibration_rms_after_path: self
-                .path_end
-                .map(|_| self.after_sq.iter().map(|s| rms(*s, self.after)).collect()),
+            // None too when the path ends after the run's last row: nothing was measured.
+            residual_vibration_rms_after_path: (self.path_end.is_some() && self.after > 0)
+                .then(|| self.after_sq.iter().map(|s| rms(*s, self.after)).collect()),
             validity_limit: VALIDITY_LIMIT,
         }
     }
