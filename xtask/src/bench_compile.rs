@@ -2,7 +2,6 @@
 //! (four flexible links, three modes each), which the generator must keep under 10 s and
 //! 60 s on a 2-core machine.
 
-use flexarm_codegen::{generate, Model};
 use std::path::Path;
 use std::process::{Command, ExitCode};
 use std::time::Instant;
@@ -12,24 +11,24 @@ const MODEL: &str = "codegen/benches/chain4x3.toml";
 
 /// Runs the measurement and prints the figures.
 pub fn run(root: &Path) -> ExitCode {
-    let model = match Model::from_file(&root.join(MODEL)) {
-        Ok(m) => m,
+    let dir = std::env::temp_dir().join(format!("flexarm-bench-compile-{}", std::process::id()));
+    // Every file `regenerate --model` writes (its report times the generation), the manifest a
+    // workspace of its own so the build does not attach to an enclosing one.
+    let generation = match single(&root.join(MODEL), &dir) {
+        Ok(g) => g,
         Err(e) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }
     };
-    let start = Instant::now();
-    let (_, krate) = generate(&model, MODEL);
-    let generation = start.elapsed();
-    let dir = std::env::temp_dir().join(format!("flexarm-bench-compile-{}", std::process::id()));
+    let (dof, elapsed) = (generation.models[0].dof, generation.models[0].elapsed);
+    let lines = generation
+        .files
+        .iter()
+        .find(|f| f.path.ends_with("src/dynamics.rs"))
+        .map_or(0, |f| f.contents.lines().count());
     let result = (|| -> std::io::Result<std::time::Duration> {
-        // Every file `regenerate --model` writes, the manifest a workspace of its own so the
-        // build does not attach to an enclosing one.
-        let files = single(&root.join(MODEL), &dir)
-            .map_err(std::io::Error::other)?
-            .files;
-        for file in files {
+        for file in generation.files {
             std::fs::create_dir_all(file.path.parent().unwrap_or(&dir))?;
             let contents = if file.path == dir.join("Cargo.toml") {
                 format!("{}\n[workspace]\n", file.contents)
@@ -54,16 +53,16 @@ pub fn run(root: &Path) -> ExitCode {
     let _ = std::fs::remove_dir_all(&dir);
     match result {
         Ok(compile) => {
-            say!("{MODEL}: {} coordinates", model.dof());
+            say!("{MODEL}: {dof} coordinates");
             say!(
                 "  generation: {:.1} ms (this build profile)",
-                generation.as_secs_f64() * 1e3
+                elapsed.as_secs_f64() * 1e3
             );
             say!(
                 "  release compile of the generated crate: {:.1} s",
                 compile.as_secs_f64()
             );
-            say!("  generated lines: {}", krate.dynamics_rs.lines().count());
+            say!("  generated lines: {lines}");
             ExitCode::SUCCESS
         }
         Err(e) => {

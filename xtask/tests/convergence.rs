@@ -72,9 +72,24 @@ fn a_converged_model_gets_no_warning() {
     let six = report(dir.path(), "six", &ONE_LINK.replace("MODES", "6"));
     assert!(six.convergence.rows().iter().all(|r| r.4 == 0.0));
     assert_eq!(six.convergence_warning(), None);
-    // With two, its exact eigenfunctions still give the lowest two exactly, free and held.
+    // With two, its exact eigenfunctions give the lowest two held (clamped) modes exactly;
+    // the free modes (hub turning) they only approximate, from above.
     let two = report(dir.path(), "two", &ONE_LINK.replace("MODES", "2"));
     let rows = two.convergence.rows();
     let held: Vec<f64> = rows.iter().filter(|r| r.0 == "held").map(|r| r.4).collect();
     assert!(held.iter().all(|e| e.abs() < 1e-9), "{rows:?}");
+    let free: Vec<f64> = rows.iter().filter(|r| r.0 == "free").map(|r| r.4).collect();
+    assert!(free.iter().all(|e| *e > 1e-9), "{rows:?}");
+}
+
+/// Rayleigh–Ritz: a basis inside the reference's gives every frequency from above
+/// (docs/model.md §1.8), on every shipped model.
+#[test]
+fn truncated_frequencies_are_never_below_the_reference() {
+    let g = xtask::workspace(&xtask::workspace_root()).unwrap_or_else(|e| panic!("{e}"));
+    for m in &g.models {
+        for r in m.convergence.rows() {
+            assert!(r.4 >= -1e-9, "{}: {r:?}", m.source);
+        }
+    }
 }

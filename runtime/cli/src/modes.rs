@@ -111,7 +111,7 @@ pub fn report(
     if !(payload.is_finite() && payload >= 0.0 && payload <= shape.max_payload) {
         let most = if shape.max_payload.is_finite() {
             format!(
-                " and at most the model's max_payload {} kg",
+                " and at most the model's max_mass = {} kg",
                 shape.max_payload
             )
         } else {

@@ -1725,7 +1725,7 @@ fn cli_modes_negative_payload() {
         &nothing,
         &["modes", "--model", "shen2023", "--payload", "-1"],
         2,
-        &["--payload: must be a finite mass >= 0 kg and at most the model's max_payload 20 kg, got -1"],
+        &["--payload: must be a finite mass >= 0 kg and at most the model's max_mass = 20 kg, got -1"],
     );
 }
 
@@ -1736,7 +1736,7 @@ fn cli_modes_payload_above_the_limit() {
         &nothing,
         &["modes", "--model", "shen2023", "--payload", "25"],
         2,
-        &["--payload: must be a finite mass >= 0 kg and at most the model's max_payload 20 kg, got 25"],
+        &["--payload: must be a finite mass >= 0 kg and at most the model's max_mass = 20 kg, got 25"],
     );
 }
 

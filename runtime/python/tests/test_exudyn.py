@@ -132,15 +132,17 @@ def test_exudyn_arm_is_converged(arm, exudyn_held):
     assert np.allclose(coarse[:6], exudyn_held[:6], rtol=1e-4, atol=0), (coarse[:6], exudyn_held[:6])
 
 
-def test_six_mode_held_reference_is_exudyns_within_1_percent(exudyn_held, flexarm_modes):
-    """The tip mount's converged model is the welded structure: the lowest six within 1 %."""
+def test_six_mode_held_reference_is_exudyns_within_0_2_percent(exudyn_held, flexarm_modes):
+    """The tip mount's converged model is the welded structure: the lowest six within 0.2 %
+    (measured 0.05 %)."""
     ref = reference(flexarm_modes, "held")
     error = ref[:6] / exudyn_held[:6] - 1
-    assert np.all(np.abs(error) < 0.01), error
+    assert np.all(np.abs(error) < 0.002), error
 
 
-def test_three_mode_held_frequencies_are_exudyns_within_2_percent(exudyn_held, flexarm_modes):
-    """The model's own three modes per link (tip-loaded shapes): the lowest four within 2 %.
+def test_three_mode_held_frequencies_are_exudyns_within_1_percent(exudyn_held, flexarm_modes):
+    """The model's own three modes per link (tip-loaded shapes): the lowest four within 1 %
+    (measured 0.34 %).
 
     Its modes 5–6 are the truncation's highest and known to be far above (printed only).
     """
@@ -151,14 +153,15 @@ def test_three_mode_held_frequencies_are_exudyns_within_2_percent(exudyn_held, f
     for k, (e, r, h) in enumerate(zip(exudyn_held, ref, held), 1):
         print(f" {k:4d} {e:10.4f} {r:14.4f} {r / e - 1:+9.2e} {h:14.4f} {h / e - 1:+9.2e}")
     error = held[:4] / exudyn_held[:4] - 1
-    assert np.all(np.abs(error) < 0.02), error
+    assert np.all(np.abs(error) < 0.01), error
 
 
-def test_six_mode_free_reference_is_exudyns_within_1_percent(arm, flexarm_modes):
-    """Both joints hinges (zero torque): the lowest six free frequencies within 1 %."""
+def test_six_mode_free_reference_is_exudyns_within_0_5_percent(arm, flexarm_modes):
+    """Both joints hinges (zero torque): the lowest six free frequencies within 0.5 %
+    (measured 0.17 %)."""
     # Five zero modes: the base's three and the two joints' rigid swings.
     free = bending(*exudyn_modes(arm, ELEMENTS, held=False), rigid=5)
     ref = reference(flexarm_modes, "free")
     print(f"\n{MODEL}, joints free: Exudyn {np.round(free[:6], 4)}, flexarm 6/link {np.round(ref, 4)}")
     error = ref[:6] / free[:6] - 1
-    assert np.all(np.abs(error) < 0.01), error
+    assert np.all(np.abs(error) < 0.005), error
